@@ -89,9 +89,10 @@ function strings(value: unknown): string[] {
   return [];
 }
 
-function writeResult(passed: number, failed: number): void {
+/** skipped: names of the checks not run (CI's summary lists them). */
+function writeResult(passed: number, failed: number, skipped: string[] = []): void {
   mkdirSync(path.dirname(resultFile), { recursive: true });
-  writeFileSync(resultFile, JSON.stringify({ passed, failed }) + '\n');
+  writeFileSync(resultFile, JSON.stringify({ passed, failed, skipped }) + '\n');
 }
 
 function codesLine(codes: Map<string, number>): string {
@@ -101,13 +102,15 @@ function codesLine(codes: Map<string, number>): string {
 function main(): number {
   if (!existsSync(data)) {
     console.log(`corpus: ${data} not found (not part of a user's clone); corpus check skipped`);
-    writeResult(0, 0);
+    writeResult(0, 0, [`corpus check (${data} not found)`]);
     return 0;
   }
   const t0 = performance.now();
   const results: DatasetResult[] = [];
+  const skipped: string[] = [];
   const spml = path.join(data, 'sgn4.spml');
-  if (existsSync(spml)) {
+  if (!existsSync(spml)) skipped.push(`dictionary and synthesis (${spml} not found)`);
+  else {
     const d = checkDictionary(spml);
     results.push(d);
     console.log(`${d.name}: ${d.entries} entries, ${d.terms} with an FSW term (${d.wellFormed} well-formed), ${d.withoutSign} without`);
@@ -120,7 +123,8 @@ function main(): number {
     results.push({ ...newResult(`${d.name} synthesis`), failures });
   }
   const fsDir = path.join(data, 'fingerspelling');
-  if (existsSync(fsDir)) {
+  if (!existsSync(fsDir)) skipped.push(`fingerspelling alphabets (${fsDir} not found)`);
+  else {
     const files = readdirSync(fsDir).filter((f) => f.endsWith('.json')).sort();
     const alphabets = files.map((f) => checkAlphabet(path.join(fsDir, f)));
     results.push(...alphabets);
@@ -138,7 +142,7 @@ function main(): number {
     console.log(`FAIL ${r.name}: ${r.failures.length} well-formed FSW terms do not read clean`);
     for (const f of r.failures.slice(0, 50)) console.log(`  ${f.where}: ${f.fsw}\n    ${f.why.join('\n    ')}`);
   }
-  writeResult(results.length - failed, failed);
+  writeResult(results.length - failed, failed, skipped);
   console.log(`corpus: ${results.length - failed} of ${results.length} dataset files clean, ${ms} ms`);
   return failed ? 1 : 0;
 }
