@@ -24,6 +24,7 @@ export interface Engine {
   readonly mode: 'worker' | 'in-thread';
   /** Workers started again after one died. */
   readonly restarts: number;
+  /** Ends the Worker; requests still waiting, and any run() after, reject with EngineDisposed. */
   dispose(): void;
 }
 
@@ -48,6 +49,14 @@ export class EngineCancelled extends Error {
   }
 }
 
+/** A request the engine was disposed before answering (or sent after): nothing will answer it. */
+export class EngineDisposed extends Error {
+  override name = 'EngineDisposed';
+  constructor() {
+    super('The engine was disposed before it answered this request.');
+  }
+}
+
 const DEFAULT_DEADLINE_MS = 60_000;
 
 /** Example: `await createEngine().run('parse', 'M518x529S14c20481x471')` → { signs: [...], diagnostics: [] } */
@@ -59,6 +68,7 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
   let restarts = 0;
   let watchdog: ReturnType<typeof setTimeout> | undefined;
   let nextId = 1;
+  let disposed = false;
   const pending = new Map<number, { resolve: (v: unknown) => void; reject: (e: Error) => void; op: Op; input: unknown; onProgress?: (fraction: number) => void; done: () => void }>();
 
   const settle = (response: Response) => {
@@ -158,6 +168,7 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
       const { signal, onProgress } = runOptions;
       const id = nextId++;
       return new Promise((resolve, reject) => {
+        if (disposed) return reject(new EngineDisposed());
         if (signal?.aborted) return reject(new EngineCancelled());
         const onAbort = () => cancel(id);
         signal?.addEventListener('abort', onAbort, { once: true });
@@ -170,7 +181,14 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
       });
     },
     dispose() {
+      disposed = true;
       stop();
+      const unanswered = [...pending.values()];
+      pending.clear();
+      for (const p of unanswered) {
+        p.done();
+        p.reject(new EngineDisposed());
+      }
     },
   };
 }

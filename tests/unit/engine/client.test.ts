@@ -1,5 +1,5 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { createEngine, EngineCancelled, EngineRestarted } from '../../../src/engine/client.ts';
+import { createEngine, EngineCancelled, EngineDisposed, EngineRestarted } from '../../../src/engine/client.ts';
 import { handle, type Request } from '../../../src/engine/handlers.ts';
 import { tinyAvatar, tinyClip } from '../export/tiny.ts';
 
@@ -127,5 +127,33 @@ describe('engine client: export progress and cancellation', () => {
     const { engine, workers } = engineWith(['answer']);
     await expect(engine.run('parse', 'M518x529', { signal: AbortSignal.abort() })).rejects.toBeInstanceOf(EngineCancelled);
     expect(workers[0]!.received).toEqual([]);
+  });
+});
+
+describe('engine client: dispose settles every request', () => {
+  it('requests waiting on the worker reject with EngineDisposed; later runs reject too and post nothing', async () => {
+    const { engine, workers, restarts } = engineWith(['silent']);
+    const parse = engine.run('parse', 'M518x529S14c20481x471');
+    const controller = new AbortController();
+    const other = engine.run('parse', 'M518x529', { signal: controller.signal });
+    engine.dispose();
+    await expect(parse).rejects.toBeInstanceOf(EngineDisposed);
+    await expect(other).rejects.toThrow('disposed');
+    controller.abort(); // after dispose an abort finds nothing to cancel: the request stays disposed
+    expect(workers[0]!.terminated).toBe(true);
+    await expect(engine.run('parse', 'M518x529')).rejects.toBeInstanceOf(EngineDisposed);
+    expect(workers).toHaveLength(1); // no worker started again, nothing sent
+    expect(workers[0]!.received).toHaveLength(2);
+    expect(restarts).toEqual([]);
+  });
+
+  it('in-thread (no Worker), a request queued before dispose rejects instead of answering', async () => {
+    const engine = createEngine(() => {
+      throw new Error('no Worker here');
+    });
+    expect(engine.mode).toBe('in-thread');
+    const queued = engine.run('parse', 'M518x529S14c20481x471');
+    engine.dispose();
+    await expect(queued).rejects.toBeInstanceOf(EngineDisposed);
   });
 });
