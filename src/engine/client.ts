@@ -8,7 +8,12 @@
 // stateless, so ending the Worker stops the work at once (even mid-loop) and loses nothing but the
 // cancelled request; a cooperative exporter could only stop between batches, after a message it
 // cannot read while it runs.
-import { handle, type Op, type OpInput, type OpOutput, type ProgressMessage, type Response } from './handlers.ts';
+import type { Op, OpInput, OpOutput, ProgressMessage, Request, Response } from './handlers.ts';
+
+/** The handlers in this thread, loaded only when no Worker serves: the page's first script carries
+ * neither synthesis nor the exporters (they are in the Worker's). */
+let local: Promise<typeof import('./handlers.ts')> | undefined;
+const inThread = (request: Request, onProgress?: (fraction: number) => void) => (local ??= import('./handlers.ts')).then((m) => m.handle(request, onProgress));
 
 export interface RunOptions {
   /** Told the fraction done, 0–1, as the worker reports it (exports report; other ops do not). */
@@ -122,7 +127,7 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
   /** The worker never worked: requests in flight are answered in-thread rather than lost. */
   const fallBack = () => {
     stop();
-    for (const [id, p] of pending) settle(handle({ id, op: p.op, input: p.input }, p.onProgress));
+    for (const [id, p] of pending) void inThread({ id, op: p.op, input: p.input }, p.onProgress).then(settle);
   };
 
   /** A working worker died: its requests fail (running one in-thread could freeze the page the
@@ -177,7 +182,7 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
         if (worker) {
           worker.postMessage({ id, op, input });
           if (pending.size === 1) arm();
-        } else queueMicrotask(() => pending.has(id) && settle(handle({ id, op, input }, onProgress)));
+        } else void inThread({ id, op, input }, onProgress).then((response) => pending.has(id) && settle(response));
       });
     },
     dispose() {

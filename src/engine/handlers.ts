@@ -7,14 +7,32 @@ import type { FbaClip } from '../mpeg4/clip.ts';
 import type { AvatarData } from '../export/avatar-data.ts';
 import { exportFile, type FileFormatName } from '../export/formats.ts';
 import type { OnProgress } from '../export/pose.ts';
+import type { Skeleton } from '../kinematics/skeleton.ts';
+
+/** Avatars' skeletons seen, by their content (JSON, ~18 kB for ada; 0.2 ms to write). A Worker gets
+ * a fresh copy of the skeleton with every request (structured clone), while synthesize keeps its rig
+ * (arm chains, landmarks; ~90 ms to make) per skeleton object: handing it the first copy again keeps
+ * that rig warm between requests. A page shows a few avatars: the oldest beyond this count goes. */
+const WARM_SKELETONS = 4;
+const skeletons = new Map<string, Skeleton>();
+function warm(skeleton: Skeleton | undefined): Skeleton | undefined {
+  if (!skeleton) return undefined;
+  const key = JSON.stringify(skeleton);
+  const known = skeletons.get(key);
+  if (known) return known;
+  skeletons.set(key, skeleton);
+  if (skeletons.size > WARM_SKELETONS) skeletons.delete(skeletons.keys().next().value!);
+  return skeleton;
+}
+const warmOptions = (options: SynthesisOptions | undefined) => (options?.skeleton ? { ...options, skeleton: warm(options.skeleton) } : options);
 
 export const handlers = {
   parse: (text: string) => parseNotation(text),
-  synthesize: ({ signs, options }: { signs: Sign[]; options?: SynthesisOptions }) => synthesize(signs, options),
+  synthesize: ({ signs, options }: { signs: Sign[]; options?: SynthesisOptions }) => synthesize(signs, warmOptions(options)),
   /** Notation text straight to a clip: one round trip for the editor. */
   animate: ({ text, options }: { text: string; options?: SynthesisOptions }) => {
     const parsed = parseNotation(text);
-    return { ...parsed, clip: synthesize(parsed.signs, options) };
+    return { ...parsed, clip: synthesize(parsed.signs, warmOptions(options)) };
   },
   /** A download of the clip on the avatar (VRML, X3D, BAP, FAP, glTF, BVH): text or bytes; its
    * progress (0–1) goes to the request's progress messages. */

@@ -1,0 +1,287 @@
+// Speed a visitor feels (issue 13), on the built site in headless Debian Chromium with software GL.
+// Builds the site and the <signing-avatar> element into a temporary folder (or takes --dir=FOLDER,
+// a built site with the element in FOLDER/element/), serves it with the small static server below —
+// which gzips like a real host — and loads it cold (a fresh browser context per run: empty cache,
+// no service worker) at #text=hello. Prints each row's median and range over --runs=N runs (5).
+// Prints numbers; asserts nothing. Usage: npm run bench:site [-- --runs=5 --dir=FOLDER --port=5196]
+// (--verbose lists each run's requests before the first draw: arrival ms after navigation, KB, path).
+//
+// What is measured, and how:
+// - first avatar draw: the app's performance.mark('avatar-first-draw') (src/app/first-draw.ts);
+//   a build without it falls back to the first WebGL draw call of the page (the stage draws nothing
+//   but the avatar, so both name the same moment; the row says which was used).
+// - bytes before it: the gzip bodies the server sent for the requests it received before that moment
+//   (the server's own log, so the service worker's and the Worker's fetches count too).
+// - edit → new clip playing: from the edit (in the page, performance.now()) to the end of the first
+//   draw call's task once the new clip is in (body[data-clip] changed, or the element's ready event).
+//   UI: the notation box's input event (the app debounces typing); URL: location.hash = #fsw=…;
+//   element: setAttribute('fsw', …) (its fsw property sets the same attribute).
+// - JS per rendered frame: each requestAnimationFrame callback that drew, timed around the callback
+//   (so it includes the WebGL calls' JS, not the GPU's work, which runs in Chromium's GPU process);
+//   when the app records its own split (window.__app.stats.frames) the share outside renderer.render
+//   is printed too.
+import { execFileSync } from 'node:child_process';
+import { createServer, type Server } from 'node:http';
+import { existsSync, mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { extname, join, normalize, resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { chromium, type Browser, type Page } from '@playwright/test';
+
+const args = new Map(process.argv.slice(2).map((a) => a.replace(/^--/, '').split('=') as [string, string]));
+const RUNS = Number(args.get('runs') ?? 5);
+const PORT = Number(args.get('port') ?? 5196);
+const ROOT = resolve(import.meta.dirname, '..');
+
+/** One, two and three signs (HELLO; HELLO + a two-hand sign; + a third), two sets so that every
+ * edit changes the clip. */
+const TEXTS = [
+  ['M518x529S14c20481x471S27106503x489', 'M518x529S14c20481x471S27106503x489 M546x519S2ff00482x483S15a20500x462S26500524x448', 'M518x529S14c20481x471S27106503x489 M546x519S2ff00482x483S15a20500x462S26500524x448 M539x518S30007482x483S14c20516x468S20600491x471'],
+  ['M520x540S15a00490x480S22a00500x520', 'M520x540S15a00490x480S22a00500x520 M518x533S1870a489x515S18701482x490S20500508x496S2e734500x468', 'M520x540S15a00490x480S22a00500x520 M518x533S1870a489x515S18701482x490S20500508x496S2e734500x468 M518x529S14c20481x471S20537503x489'],
+];
+
+// ---- build ---------------------------------------------------------------------------------------
+function build(): { dir: string; temporary: boolean } {
+  const given = args.get('dir');
+  if (given) return { dir: resolve(given), temporary: false };
+  const dir = mkdtempSync(join(tmpdir(), 'bench-site-'));
+  const vite = join(ROOT, 'node_modules/.bin/vite');
+  execFileSync(vite, ['build', '--outDir', dir, '--emptyOutDir', '--logLevel', 'warn'], { cwd: ROOT, stdio: 'inherit' });
+  execFileSync(vite, ['build', '--config', 'vite.element.config.ts', '--outDir', join(dir, 'element'), '--emptyOutDir', '--logLevel', 'warn'], { cwd: ROOT, stdio: 'inherit' });
+  return { dir, temporary: true };
+}
+
+// ---- static server -------------------------------------------------------------------------------
+const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.json': 'application/json', '.webmanifest': 'application/manifest+json', '.svg': 'image/svg+xml', '.png': 'image/png', '.glb': 'model/gltf-binary', '.ttf': 'font/ttf', '.woff2': 'font/woff2', '.wasm': 'application/wasm' };
+/** Already compressed: sent as they are (a host's gzip leaves them alone too). */
+const STORED = new Set(['.png', '.woff2']);
+
+interface Sent {
+  url: string;
+  /** Epoch ms the request arrived. */
+  at: number;
+  bytes: number;
+}
+
+function serve(dir: string, log: Sent[]): Promise<Server> {
+  const cache = new Map<string, Buffer>();
+  const server = createServer((req, res) => {
+    const url = decodeURIComponent((req.url ?? '/').split(/[?#]/)[0]!);
+    let file = normalize(join(dir, url));
+    if (file.startsWith(dir) && existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
+    if (!file.startsWith(dir) || !existsSync(file)) {
+      res.writeHead(404).end();
+      return;
+    }
+    const ext = extname(file);
+    const gzip = !STORED.has(ext) && /\bgzip\b/.test(String(req.headers['accept-encoding'] ?? ''));
+    let body = cache.get(file + gzip);
+    if (!body) cache.set(file + gzip, (body = gzip ? gzipSync(readFileSync(file), { level: 6 }) : readFileSync(file)));
+    log.push({ url, at: Date.now(), bytes: body.length });
+    res.writeHead(200, { 'Content-Type': TYPES[ext] ?? 'application/octet-stream', 'Content-Length': body.length, 'Cache-Control': 'no-cache', ...(gzip ? { 'Content-Encoding': 'gzip' } : {}) });
+    res.end(body);
+  });
+  return new Promise((ok) => server.listen(PORT, '127.0.0.1', () => ok(server)));
+}
+
+// ---- in-page probes (an init script: runs before the page's own) -------------------------------
+/** tsx compiles the functions sent to the page with esbuild's keepNames, which calls __name. */
+const KEEP_NAMES = { content: 'globalThis.__name = (f) => f;' };
+declare global {
+  interface Window {
+    __bench: { firstGlDraw: number | null; frames: number[]; waiters: { ready: () => boolean; done: (t: number) => void }[] };
+  }
+}
+function probes() {
+  const bench: Window['__bench'] = { firstGlDraw: null, frames: [], waiters: [] };
+  window.__bench = bench;
+  let drew = false;
+  for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype] as unknown as Record<string, (...a: unknown[]) => unknown>[])
+    for (const name of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced']) {
+      const original = proto[name];
+      if (!original) continue;
+      proto[name] = function (this: unknown, ...a: unknown[]) {
+        bench.firstGlDraw ??= performance.now();
+        drew = true;
+        if (bench.waiters.length) {
+          const ready = bench.waiters.filter((w) => w.ready());
+          bench.waiters = bench.waiters.filter((w) => !ready.includes(w));
+          // The end of this task: the whole picture has been drawn.
+          for (const w of ready) setTimeout(() => w.done(performance.now()), 0);
+        }
+        return original.apply(this, a);
+      };
+    }
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (callback) =>
+    raf((time) => {
+      drew = false;
+      const start = performance.now();
+      callback(time);
+      if (drew) bench.frames.push(performance.now() - start);
+    });
+}
+
+// ---- measurements --------------------------------------------------------------------------------
+interface Run {
+  drawMs: number;
+  signal: string;
+  kb: number;
+  requests: number;
+  fontsKb: number;
+  avatarKb: number;
+  edits: Record<string, number | null>;
+  frameP50: number;
+  frameP90: number;
+  appP50: number | null;
+  appP90: number | null;
+}
+
+const pct = (values: number[], p: number) => {
+  const s = [...values].sort((a, b) => a - b);
+  return s.length ? s[Math.min(s.length - 1, Math.floor((p / 100) * s.length))]! : NaN;
+};
+
+/** Runs `change` in the page and resolves with the ms from it to the end of the first draw that shows
+ * the new clip; null when nothing came within 5 s (the build does not react to that change). */
+async function timeChange(page: Page, kind: 'ui' | 'url' | 'element', text: string): Promise<number | null> {
+  return page.evaluate(
+    ([kind, text]) =>
+      new Promise<number | null>((resolve) => {
+        const bench = window.__bench;
+        let arrived = false;
+        const element = document.querySelector('signing-avatar');
+        const before = document.body.dataset.clip;
+        if (element) element.addEventListener('ready', () => (arrived = true), { once: true });
+        const start = performance.now();
+        bench.waiters.push({ ready: () => (element ? arrived : document.body.dataset.clip !== before), done: (t) => resolve(t - start) });
+        setTimeout(() => resolve(null), 5_000);
+        if (kind === 'element') element!.setAttribute('fsw', text);
+        else if (kind === 'url') location.hash = `#fsw=${encodeURIComponent(text)}`;
+        else {
+          const box = document.getElementById('notation') as HTMLTextAreaElement;
+          box.value = text;
+          box.dispatchEvent(new Event('input', { bubbles: true }));
+        }
+      }),
+    [kind, text] as const,
+  );
+}
+
+async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run> {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
+  await page.addInitScript(KEEP_NAMES);
+  await page.addInitScript(probes);
+  log.length = 0;
+  await page.goto(`${base}/#text=hello`);
+  await page.waitForFunction(() => performance.getEntriesByName('avatar-first-draw').length > 0 || window.__bench.firstGlDraw !== null, null, { timeout: 60_000 });
+  const drawn = await page.evaluate(() => {
+    const mark = performance.getEntriesByName('avatar-first-draw')[0];
+    return { ms: mark ? mark.startTime : window.__bench.firstGlDraw!, signal: mark ? 'mark' : 'first GL draw', origin: performance.timeOrigin };
+  });
+  const at = drawn.origin + drawn.ms;
+  const before = log.filter((s) => s.at <= at);
+  const kb = (list: Sent[]) => list.reduce((n, s) => n + s.bytes, 0) / 1024;
+  if (args.has('verbose')) for (const s of before) console.log(`    ${(s.at - drawn.origin).toFixed(0).padStart(6)} ms ${(s.bytes / 1024).toFixed(1).padStart(8)} KB ${s.url}`);
+  // The words' clip first: the edits replace it.
+  await page.waitForFunction(() => document.body.dataset.clip !== undefined, null, { timeout: 60_000 });
+  await page.waitForTimeout(500);
+  const edits: Record<string, number | null> = {};
+  for (let n = 0; n < 3; n++) {
+    for (const [kind, set] of [['ui', 0], ['url', 1]] as const) {
+      edits[`${kind} ${n + 1}`] = await timeChange(page, kind, TEXTS[set]![n]!);
+      await page.waitForTimeout(300);
+    }
+  }
+  // Frames while signing three signs (about 4 s of clip; the first 2.5 s are timed).
+  await timeChange(page, 'ui', TEXTS[1]![2]!);
+  await page.evaluate(() => {
+    window.__bench.frames = [];
+    (window as { __app?: { stats: { frames?: { reset(): void } } } }).__app?.stats.frames?.reset();
+  });
+  await page.waitForTimeout(2500);
+  const frames = await page.evaluate(() => {
+    const split = (window as { __app?: { stats: { frames?: { outsideRender(): number[] } } } }).__app?.stats.frames;
+    return { all: window.__bench.frames, app: split ? split.outsideRender() : null };
+  });
+  await context.close();
+  return {
+    drawMs: drawn.ms,
+    signal: drawn.signal,
+    kb: kb(before),
+    requests: before.length,
+    fontsKb: kb(before.filter((s) => /\.(ttf|woff2?)$/.test(s.url))),
+    avatarKb: kb(before.filter((s) => /\.glb$/.test(s.url))),
+    edits,
+    frameP50: pct(frames.all, 50),
+    frameP90: pct(frames.all, 90),
+    appP50: frames.app ? pct(frames.app, 50) : null,
+    appP90: frames.app ? pct(frames.app, 90) : null,
+  };
+}
+
+async function runElement(browser: Browser, base: string): Promise<(number | null)[]> {
+  const context = await browser.newContext({ viewport: { width: 800, height: 700 } });
+  const page = await context.newPage();
+  await page.addInitScript(KEEP_NAMES);
+  await page.addInitScript(probes);
+  await page.goto(`${base}/element/bench.html`);
+  await page.waitForFunction(() => window.__bench.firstGlDraw !== null, null, { timeout: 60_000 });
+  await page.waitForTimeout(500);
+  const out: (number | null)[] = [];
+  for (let n = 0; n < 3; n++) {
+    out.push(await timeChange(page, 'element', TEXTS[n % 2]![n]!));
+    await page.waitForTimeout(300);
+  }
+  await context.close();
+  return out;
+}
+
+// ---- report --------------------------------------------------------------------------------------
+const fmt = (values: (number | null)[], digits = 0, unit = '') => {
+  const v = values.filter((x): x is number => x !== null && Number.isFinite(x));
+  if (v.length === 0) return 'n/a (no reaction)';
+  const s = [...v].sort((a, b) => a - b);
+  const median = s.length % 2 ? s[(s.length - 1) / 2]! : (s[s.length / 2 - 1]! + s[s.length / 2]!) / 2;
+  return `${median.toFixed(digits)}${unit} (${s[0]!.toFixed(digits)}–${s.at(-1)!.toFixed(digits)})${v.length < values.length ? ` [${values.length - v.length} of ${values.length} runs no reaction]` : ''}`;
+};
+
+async function main() {
+  const { dir, temporary } = build();
+  const page = join(dir, 'element/bench.html');
+  if (existsSync(join(dir, 'element/signing-avatar.js')))
+    writeFileSync(page, `<!doctype html><meta charset="utf-8"><title>bench</title><script type="module" src="./signing-avatar.js"></script><signing-avatar fsw="${TEXTS[1]![0]}" style="display:block;width:480px;height:360px"></signing-avatar>`);
+  const log: Sent[] = [];
+  const server = await serve(dir, log);
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  });
+  const base = `http://127.0.0.1:${PORT}`;
+  const runs: Run[] = [];
+  const element: (number | null)[][] = [];
+  try {
+    for (let i = 0; i < RUNS; i++) {
+      runs.push(await runApp(browser, base, log));
+      if (existsSync(page)) element.push(await runElement(browser, base));
+    }
+  } finally {
+    await browser.close();
+    server.close();
+    if (temporary) rmSync(dir, { recursive: true, force: true });
+  }
+  const col = <K extends keyof Run>(k: K) => runs.map((r) => r[k] as number | null);
+  console.log(`site bench: ${RUNS} cold runs, #text=hello, median (min–max); gzip bodies as the server sent them`);
+  console.log(`  bytes before the avatar is first drawn   ${fmt(col('kb'), 0, ' KB')} in ${fmt(col('requests'))} requests`);
+  console.log(`    of which SignWriting fonts            ${fmt(col('fontsKb'), 0, ' KB')}`);
+  console.log(`    of which the avatar (.glb)            ${fmt(col('avatarKb'), 0, ' KB')}`);
+  console.log(`  navigation → first avatar draw           ${fmt(col('drawMs'), 0, ' ms')} (signal: ${[...new Set(runs.map((r) => r.signal))].join(', ')})`);
+  for (const kind of ['ui', 'url'])
+    console.log(`  edit → new clip drawn, ${kind === 'ui' ? 'UI (typing, debounced)' : 'URL #fsw= (no debounce)'}  ${[1, 2, 3].map((n) => `${n} sign${n > 1 ? 's' : ''} ${fmt(runs.map((r) => r.edits[`${kind} ${n}`] ?? null), 0, ' ms')}`).join(' / ')}`);
+  if (element.length) console.log(`  edit → new clip drawn, element fsw attribute  ${[0, 1, 2].map((n) => `${n + 1} sign${n ? 's' : ''} ${fmt(element.map((e) => e[n] ?? null), 0, ' ms')}`).join(' / ')}`);
+  console.log(`  JS per rendered frame while signing (rAF callback incl. WebGL calls) p50 ${fmt(col('frameP50'), 2, ' ms')} · p90 ${fmt(col('frameP90'), 2, ' ms')}`);
+  if (runs.every((r) => r.appP50 !== null)) console.log(`    of which outside renderer.render (app's own split) p50 ${fmt(col('appP50'), 2, ' ms')} · p90 ${fmt(col('appP90'), 2, ' ms')}`);
+}
+
+await main();
