@@ -49,7 +49,7 @@ export function synthesizeAll(signs: readonly Sign[], labels?: readonly string[]
             const reason = /\(([^)]*)\)$/.exec(d.message)?.[1] ?? 'unknown';
             tally.missReasons.set(reason, (tally.missReasons.get(reason) ?? 0) + 1);
             const list = tally.missExamples.get(reason) ?? [];
-            if (list.length < EXAMPLES) list.push(`${labels?.[i] ?? `sign ${i}`}: ${d.message.replace(/^sign \d+: /, '')}`);
+            if (list.length < EXAMPLES) list.push(`${labels?.[i] ?? `sign ${i}`}: ${d.message}`);
             tally.missExamples.set(reason, list);
           }
           missed = true;

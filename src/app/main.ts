@@ -331,7 +331,7 @@ function renderDiagnostics(all: Diagnostic[]) {
     ...diagnostics.map((d) => {
       const item = document.createElement('li');
       item.className = d.severity;
-      const where = d.line !== undefined ? `line ${d.line}, column ${d.column ?? 1}: ` : '';
+      const where = (d.sign !== undefined ? `sign ${d.sign + 1}: ` : '') + (d.line !== undefined ? `line ${d.line}, column ${d.column ?? 1}: ` : '');
       if (d.offset !== undefined) {
         const jump = document.createElement('button');
         jump.type = 'button';

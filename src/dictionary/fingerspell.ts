@@ -1,4 +1,4 @@
-import type { Diagnostic } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
 import { normalizeKey } from './normalize.ts';
 
 /** A manual alphabet: the sign of each letter (and digit, where the language has them). */
@@ -42,7 +42,7 @@ const DEFAULT_FRAME_RATE = 25;
  * warning, never thrown; spaces and hyphens are skipped silently.
  * @example fingerspell('Ab', ase, { hold: { seconds: 0.5 } }).letters.map((l) => [l.char, l.holdFrames])
  * // → [['A', 13], ['b', 13]]   (0.5 s at 25 fps, rounded)
- * @example fingerspell('a7', gss).diagnostics[0]?.code // → 'fingerspell-unknown-character' */
+ * @example fingerspell('a7', gss).diagnostics[0]?.code // → 'fingerspell.unknown-character' */
 export function fingerspell(word: string, alphabet: Alphabet, options: FingerspellOptions = {}): Fingerspelling {
   const frameRate = options.frameRate ?? DEFAULT_FRAME_RATE;
   const hold = options.hold ?? { seconds: DEFAULT_HOLD_SECONDS };
@@ -58,7 +58,7 @@ export function fingerspell(word: string, alphabet: Alphabet, options: Fingerspe
     else if (key.length > 0 || !/[\s\-_]/u.test(char))
       diagnostics.push({
         severity: 'warning',
-        code: 'fingerspell-unknown-character',
+        code: 'fingerspell.unknown-character',
         message: `'${char}' has no sign in the ${alphabet.language} manual alphabet; skipped`,
         offset,
       });

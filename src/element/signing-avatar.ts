@@ -6,7 +6,8 @@
 // Events, in order: load (avatar ready) · ready (clip made) · play · sign-change {index, gloss} … ·
 // finished; pause; error {code, message, diagnostics}.
 import { Playback, type PlaybackDetail } from '../player/playback.ts';
-import type { Diagnostic, Sign } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
+import type { Sign } from '../notation/types.ts';
 import { chosenSigns } from '../app/words.ts';
 import { signPicture } from '../app/sign-picture.ts';
 import { loadSignWritingFonts } from '../app/fonts.ts';

@@ -8,7 +8,8 @@
 // this one, viseme_select2 = the next, viseme_blend from 63 down to 0); the last one blends into
 // viseme 0 (no shape). Frames outside the signs send no viseme (viseme_select1 = −1).
 import type { FbaClip } from '../mpeg4/clip.ts';
-import type { Diagnostic, Sign } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
+import type { Sign } from '../notation/types.ts';
 import { VISEME_STRIDE } from '../../tables/fap.ts';
 import { ARPABET_VISEMES } from '../../tables/visemes-arpabet.ts';
 import { GREEK_PHONEMES, GREEK_SPELLING } from '../../tables/greek-letter-to-sound.ts';
@@ -118,12 +119,12 @@ export function addMouthing(clip: FbaClip, signs: readonly Sign[], options: Mout
     }
     if (unknown.length === 1) {
       const w = unknown[0]!;
-      diagnostics.push({ severity: 'warning', code: 'mouthing.unknown-word', message: `sign ${span.sign + 1}: "${w}" cannot be pronounced (${GREEK.test(w) ? 'a letter has no rule' : 'not in the pronouncing dictionary'}); it is not mouthed` });
+      diagnostics.push({ severity: 'warning', code: 'mouthing.unknown-word', sign: span.sign, message: `"${w}" cannot be pronounced (${GREEK.test(w) ? 'a letter has no rule' : 'not in the pronouncing dictionary'}); it is not mouthed` });
     } else if (unknown.length > 1) {
       // One warning per sign however long its gloss: the first few words are named.
       const named = unknown.slice(0, MAX_NAMED).map((w) => `"${w}"`).join(', ');
       const more = unknown.length > MAX_NAMED ? ` and ${unknown.length - MAX_NAMED} more` : '';
-      diagnostics.push({ severity: 'warning', code: 'mouthing.unknown-word', message: `sign ${span.sign + 1}: ${named}${more} cannot be pronounced (no letter-to-sound rule, or not in the pronouncing dictionary); they are not mouthed` });
+      diagnostics.push({ severity: 'warning', code: 'mouthing.unknown-word', sign: span.sign, message: `${named}${more} cannot be pronounced (no letter-to-sound rule, or not in the pronouncing dictionary); they are not mouthed` });
     }
     const start = Math.max(0, span.start);
     const end = Math.min(F, span.end);

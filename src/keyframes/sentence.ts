@@ -4,7 +4,7 @@
 import { BAP_COUNT, FAP_COUNT, type FbaClip } from '../mpeg4/clip.ts';
 import { jointRotation, writeJointRotation } from '../kinematics/bap-rotation.ts';
 import { slerp } from '../kinematics/quat.ts';
-import type { Diagnostic } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
 import type { Rig, SignFrames } from './sign-frames.ts';
 
 export interface SentenceOptions {

@@ -15,7 +15,7 @@ import { bodyKeyframes } from '../interpret/body.ts';
 import { armChain, handRotation, solveArm, type ArmChain, type ArmSolution } from './arm-ik.ts';
 import { samplePath } from './paths.ts';
 import { placeKeyframes, signTiming } from './timing.ts';
-import type { Diagnostic } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
 
 export interface SignFrames {
   bap: Int32Array; // frames × 186
@@ -131,11 +131,11 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
   const n = Math.max(timing.total, keys > 1 ? (keys - 1) * multiplier + 1 : 1);
   const bap = new Int32Array(n * BAP_COUNT);
   const fap = new Int32Array(n * FAP_COUNT);
-  const diagnostics: Diagnostic[] = plan.notAnimated.map((s) => ({ severity: 'warning', code: 'synth.not-animated', message: `sign ${signIndex + 1}: ${s.key} not animated: ${s.reason}` }));
+  const diagnostics: Diagnostic[] = plan.notAnimated.map((s) => ({ severity: 'warning', code: 'synth.not-animated', sign: signIndex, message: `${s.key} not animated: ${s.reason}` }));
   // The face and trunk tables do not move anything for place symbols (head circle, ears, limbs …):
   // the plan has read them as places.
   const placed = new Set(plan.places.map((p) => p.key));
-  for (const s of [...face.notAnimated, ...trunk.notAnimated]) if (!placed.has(s.key)) diagnostics.push({ severity: 'warning', code: 'synth.not-animated', message: `sign ${signIndex + 1}: ${s.key} not animated: ${s.reason}` });
+  for (const s of [...face.notAnimated, ...trunk.notAnimated]) if (!placed.has(s.key)) diagnostics.push({ severity: 'warning', code: 'synth.not-animated', sign: signIndex, message: `${s.key} not animated: ${s.reason}` });
   placeSparse(face.keyframes.map((k) => k.fap), fap, FAP_COUNT, n);
   placeSparse(mergeBap(face.keyframes, trunk.keyframes), bap, BAP_COUNT, n);
 
@@ -273,7 +273,7 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
     contacts.push(c);
     if (!(c.miss > MISS_ALLOWED)) continue;
     const why = t.why ?? 'never reached';
-    diagnostics.push({ severity: 'warning', code: 'synth.contact-miss', message: `sign ${signIndex + 1}: the ${c.hand === 'r' ? 'right' : 'left'} hand's ${c.part.replace('_', ' ')} misses ${c.target.replace('_', ' ')} by ${(c.miss * 100).toFixed(1)} cm (${why})` });
+    diagnostics.push({ severity: 'warning', code: 'synth.contact-miss', sign: signIndex, message: `the ${c.hand === 'r' ? 'right' : 'left'} hand's ${c.part.replace('_', ' ')} misses ${c.target.replace('_', ' ')} by ${(c.miss * 100).toFixed(1)} cm (${why})` });
   }
   return { bap, fap, frames: n, contactMiss, contacts, diagnostics };
 }

@@ -1,6 +1,7 @@
 // synthesize(): SignWriting signs → one MPEG-4 FBA clip. Pure TypeScript; runs in the Worker and in Node.
 import type { FbaClip } from '../mpeg4/clip.ts';
-import type { Diagnostic, Sign } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
+import type { Sign } from '../notation/types.ts';
 import { interpretSign } from '../interpret/interpret.ts';
 import { landmarks } from '../interpret/space.ts';
 import { placeLetter, type SignRole } from '../interpret/fingerspelling-place.ts';
@@ -96,7 +97,7 @@ export function synthesize(signs: readonly Sign[], options: SynthesisOptions = {
       if (plan.pause !== undefined) parts.push({ kind: 'pause', sign: index, seconds: plan.pause });
     } catch (error) {
       // One sign that fails must not cost the rest of the clip.
-      diagnostics.push({ severity: 'error', code: 'synth.failed', message: `sign ${index + 1} could not be animated: ${error instanceof Error ? error.message : String(error)}` });
+      diagnostics.push({ severity: 'error', code: 'synth.failed', sign: index, message: `could not be animated: ${error instanceof Error ? error.message : String(error)}` });
     }
   });
   if (cut === -1) fits(signs.length - 1);

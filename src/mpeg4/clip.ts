@@ -1,4 +1,4 @@
-import type { Diagnostic } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
 
 /** Number of normative MPEG-4 Body Animation Parameters (ids 1–186). */
 export const BAP_COUNT = 186;

@@ -1,4 +1,4 @@
-import type { Diagnostic } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
 import type { FbaClip } from './clip.ts';
 
 /** A decoded .bap or .fap file: its header fields and the clip it holds. */

@@ -1,4 +1,4 @@
-import type { Diagnostic } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
 import { lineAt, report, tokenAt, type FbaPosition } from './fba-diagnostics.ts';
 import type { FbaLayout } from './fba-layout.ts';
 import { nextToken, rewindLine, tokenBit, tokenInt, tokenText, type TextCursor } from './fba-text.ts';
@@ -54,29 +54,29 @@ export function readHeader(
     tokens.push({ text: tokenText(c), at: tokenAt(c), int: tokenInt(c) });
   }
   if (bits && layout.maskLengths.includes(tokens.length)) {
-    report(diagnostics, 'missing-header', `no header line (version name frameRate frameCount) before the first ${layout.kind} mask`, lineAt(c));
+    report(diagnostics, 'fba.missing-header', `no header line (version name frameRate frameCount) before the first ${layout.kind} mask`, lineAt(c));
     rewindLine(c);
     return { header, consumed: false };
   }
   header.at = lineAt(c);
   const [version, rate, count] = [tokens[0], tokens[tokens.length - 2], tokens[tokens.length - 1]];
   if (tokens.length < 3 || !version || !rate || !count) {
-    report(diagnostics, 'bad-header', `header needs 'version name frameRate frameCount', found ${tokens.length} token(s)`, header.at);
+    report(diagnostics, 'fba.bad-header', `header needs 'version name frameRate frameCount', found ${tokens.length} token(s)`, header.at);
     return { header, consumed: true };
   }
   if (VERSION.test(version.text)) {
     header.version = version.text;
     const remark = layout.versions[version.text];
-    if (remark === undefined) report(diagnostics, 'unknown-version', `unknown ${layout.kind} version ${version.text}: read as ${layout.version}`, version.at);
-    else if (remark !== null) report(diagnostics, 'unconfirmed-unit', remark, version.at);
+    if (remark === undefined) report(diagnostics, 'fba.unknown-version', `unknown ${layout.kind} version ${version.text}: read as ${layout.version}`, version.at);
+    else if (remark !== null) report(diagnostics, 'fba.unconfirmed-unit', remark, version.at);
   } else {
-    report(diagnostics, 'bad-header', `version '${version.text}' is not a number like ${layout.version}`, version.at);
+    report(diagnostics, 'fba.bad-header', `version '${version.text}' is not a number like ${layout.version}`, version.at);
   }
   header.name = tokens.slice(1, -2).map((t) => t.text).join(' ');
   const frameRate = Number(rate.text);
   if (frameRate > 0 && Number.isFinite(frameRate)) header.frameRate = frameRate;
-  else report(diagnostics, 'bad-header', `frame rate '${rate.text}' is not a positive number: ${DEFAULT_FRAME_RATE} assumed`, rate.at);
+  else report(diagnostics, 'fba.bad-header', `frame rate '${rate.text}' is not a positive number: ${DEFAULT_FRAME_RATE} assumed`, rate.at);
   if (count.int >= 0) header.frameCount = count.int;
-  else report(diagnostics, 'bad-header', `frame count '${count.text}' is not a non-negative integer`, count.at);
+  else report(diagnostics, 'fba.bad-header', `frame count '${count.text}' is not a non-negative integer`, count.at);
   return { header, consumed: true };
 }

@@ -1,4 +1,4 @@
-import type { Diagnostic } from '../notation/types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
 import { lineAt, report, tokenAt } from './fba-diagnostics.ts';
 import { blankHeader, readHeader, type FbaHeader } from './fba-header.ts';
 import type { FbaLayout } from './fba-layout.ts';
@@ -38,7 +38,7 @@ export function readFba(
   const values = new Int32Array(layout.valueTokens);
   let have = nextLine(c);
   if (!have) {
-    report(diagnostics, 'missing-header', 'empty file: no header line (version name frameRate frameCount)', { line: 1, column: 1, offset: 0 });
+    report(diagnostics, 'fba.missing-header', 'empty file: no header line (version name frameRate frameCount)', { line: 1, column: 1, offset: 0 });
     return { header: blankHeader(layout), frames: 0, diagnostics };
   }
   const { header, consumed } = readHeader(c, layout, diagnostics);
@@ -51,7 +51,7 @@ export function readFba(
     const maskColumn = c.start - c.lineStart + 1;
     const maskOffset = c.start;
     if (!nextLine(c)) {
-      report(diagnostics, 'missing-values', `mask line of frame ${frames} has no value line`, { line: maskLine, column: maskColumn, offset: maskOffset });
+      report(diagnostics, 'fba.missing-values', `mask line of frame ${frames} has no value line`, { line: maskLine, column: maskColumn, offset: maskOffset });
       break;
     }
     readValues(c, layout, frames, mask, ok, values, diagnostics);
@@ -59,7 +59,7 @@ export function readFba(
     frames++;
   }
   if (header.frameCount !== null && header.at && header.frameCount !== frames) {
-    report(diagnostics, 'frame-count', `header declares ${header.frameCount} frame(s), the file has ${frames}`, header.at);
+    report(diagnostics, 'fba.frame-count', `header declares ${header.frameCount} frame(s), the file has ${frames}`, header.at);
   }
   return { header, frames, diagnostics };
 }
@@ -68,14 +68,14 @@ function readMask(c: TextCursor, layout: FbaLayout, mask: Uint8Array, diagnostic
   let count = 0;
   while (nextToken(c)) {
     const bit = tokenBit(c);
-    if (bit < 0) report(diagnostics, 'mask-token', `mask token '${tokenText(c)}' is not 0 or 1: read as 0`, tokenAt(c));
+    if (bit < 0) report(diagnostics, 'fba.mask-token', `mask token '${tokenText(c)}' is not 0 or 1: read as 0`, tokenAt(c));
     if (count < mask.length) mask[count] = bit > 0 ? 1 : 0;
     count++;
   }
   mask.fill(0, Math.min(count, mask.length));
   if (!layout.maskLengths.includes(count)) {
     const expected = layout.maskLengths.join(' or ');
-    report(diagnostics, 'mask-length', `${layout.kind} mask has ${count} token(s), expected ${expected}`, lineAt(c));
+    report(diagnostics, 'fba.mask-length', `${layout.kind} mask has ${count} token(s), expected ${expected}`, lineAt(c));
   }
 }
 
@@ -90,7 +90,7 @@ function readValues(
 ): void {
   nextToken(c);
   const number = tokenInt(c);
-  if (number !== frame) report(diagnostics, 'frame-number', `frame number '${tokenText(c)}', expected ${frame}`, tokenAt(c));
+  if (number !== frame) report(diagnostics, 'fba.frame-number', `frame number '${tokenText(c)}', expected ${frame}`, tokenAt(c));
   let expected = 1;
   let found = 1;
   for (let i = 0; i < mask.length; i++) {
@@ -110,13 +110,13 @@ function readValues(
       else values[offset + k] = value;
       const limit = layout.limits?.[offset + k];
       if (limit && (value < limit[0] || value > limit[1])) {
-        report(diagnostics, 'value-range', `${layout.kind} ${i + 1} value ${value} is outside ${limit[0]}–${limit[1]}`, tokenAt(c));
+        report(diagnostics, 'fba.value-range', `${layout.kind} ${i + 1} value ${value} is outside ${limit[0]}–${limit[1]}`, tokenAt(c));
       }
     }
   }
   while (nextToken(c)) found++;
   if (found !== expected) {
-    report(diagnostics, 'value-count', `value line of frame ${frame} has ${found} token(s), its mask asks for ${expected} (frame number + values)`, lineAt(c));
+    report(diagnostics, 'fba.value-count', `value line of frame ${frame} has ${found} token(s), its mask asks for ${expected} (frame number + values)`, lineAt(c));
   }
 }
 
@@ -128,9 +128,9 @@ function readInt(c: TextCursor, diagnostics: Diagnostic[]): number {
   const number = Number(text);
   if (Number.isFinite(number) && Math.abs(number) <= INT32_MAX) {
     const rounded = Math.round(number);
-    report(diagnostics, 'not-integer', `value '${text}' is not an integer: rounded to ${rounded}`, tokenAt(c), 'warning');
+    report(diagnostics, 'fba.not-integer', `value '${text}' is not an integer: rounded to ${rounded}`, tokenAt(c), 'warning');
     return rounded;
   }
-  report(diagnostics, 'not-integer', `value '${text}' is not a 32-bit integer: the parameter keeps its last value`, tokenAt(c));
+  report(diagnostics, 'fba.not-integer', `value '${text}' is not a 32-bit integer: the parameter keeps its last value`, tokenAt(c));
   return NaN;
 }

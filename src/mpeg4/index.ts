@@ -4,5 +4,4 @@ export { createClip } from './create-clip.ts';
 export { BAP_VERSION, decodeBap, encodeBap } from './bap-file.ts';
 export { FAP_VERSION, decodeFap, encodeFap } from './fap-file.ts';
 export type { Decoded, FbaFile } from './fba-file.ts';
-export { FBA_DIAGNOSTICS } from './fba-diagnostics.ts';
-export type { FbaDiagnosticCode } from './fba-diagnostics.ts';
+export { FBA_DIAGNOSTICS, type FbaDiagnosticCode } from '../diagnostic.ts';

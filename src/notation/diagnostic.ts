@@ -1,4 +1,4 @@
-import type { Diagnostic } from './types.ts';
+import type { Diagnostic, NotationDiagnosticCode } from '../diagnostic.ts';
 
 /** Most diagnostics one read keeps: 50 MB of garbage would otherwise hold one message per token
  * (gigabytes). Past it, errors and warnings are only counted, and `located` ends the list with a
@@ -38,12 +38,12 @@ export class Report {
     return this.sink.errors;
   }
 
-  error(code: string, message: string, offset: number): void {
+  error(code: NotationDiagnosticCode, message: string, offset: number): void {
     this.sink.errors++;
     this.push({ severity: 'error', code, message, offset: offset + this.base });
   }
 
-  warning(code: string, message: string, offset: number): void {
+  warning(code: NotationDiagnosticCode, message: string, offset: number): void {
     this.push({ severity: 'warning', code, message, offset: offset + this.base });
   }
 
@@ -76,8 +76,8 @@ export function moreDiagnostic(dropped: number, listed = MAX_DIAGNOSTICS): Diagn
 }
 
 /** Adds 1-based line and column to every diagnostic that has an offset into `text`.
- * @example locate('ab\ncd', [{ severity: 'error', code: 'x', message: 'm', offset: 4 }])
- *   // → [{ severity: 'error', code: 'x', message: 'm', offset: 4, line: 2, column: 2 }] */
+ * @example locate('ab\ncd', [{ severity: 'error', code: 'sign.malformed', message: 'm', offset: 4 }])
+ *   // → [{ severity: 'error', code: 'sign.malformed', message: 'm', offset: 4, line: 2, column: 2 }] */
 export function locate(text: string, diagnostics: readonly Diagnostic[]): Diagnostic[] {
   if (!diagnostics.some((d) => d.offset !== undefined)) return [...diagnostics];
   const starts = [0];

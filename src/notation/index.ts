@@ -1,4 +1,5 @@
-export type { Diagnostic, Lane, ParseResult, Sign, SignSymbol } from './types.ts';
+export type { Lane, ParseResult, Sign, SignSymbol } from './types.ts';
+export { NOTATION_DIAGNOSTICS, type Diagnostic, type NotationDiagnosticCode, type Severity } from '../diagnostic.ts';
 export { parseNotation, detectFormat, type NotationFormat } from './parse.ts';
 export { parseFsw, COORD_MIN, COORD_MAX } from './fsw.ts';
 export { parseSwu } from './swu.ts';

@@ -1,4 +1,4 @@
-import type { Diagnostic } from './types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
 
 // Limits on what one read may cost, so that any input, of any size, is read or refused in time and
 // memory proportional to a limit rather than to the input.

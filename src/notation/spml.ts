@@ -1,7 +1,8 @@
 import { Report } from './diagnostic.ts';
 import { formatFsw } from './format.ts';
 import { readFsw } from './fsw.ts';
-import type { Diagnostic, Sign } from './types.ts';
+import type { Diagnostic } from '../diagnostic.ts';
+import type { Sign } from './types.ts';
 import { checkChildren, elements, parseXml, textOf, textOffset, type XmlElement, type XmlLimits } from './xml.ts';
 
 /** One SPML dictionary entry. The entry's `<video>` (HTML embed markup written by anyone) is never

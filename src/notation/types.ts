@@ -1,3 +1,5 @@
+import type { Diagnostic } from '../diagnostic.ts';
+
 /** One SignWriting symbol placed in a sign box. FSW coordinates: top-left corner of the symbol,
  * x to the right, y down, the sign box centred on (500, 500). */
 export interface SignSymbol {
@@ -24,19 +26,6 @@ export interface Sign {
   gloss?: string;
 }
 
-/** A located message about user input. Readers never throw on user text. */
-export interface Diagnostic {
-  severity: 'error' | 'warning';
-  code: string;
-  message: string;
-  /** 0-based character offset into the input text. */
-  offset?: number;
-  /** 1-based line and column. */
-  line?: number;
-  column?: number;
-  /** On a `diagnostics.more` entry: how many diagnostics it stands for. */
-  more?: number;
-}
 
 export interface ParseResult {
   signs: Sign[];

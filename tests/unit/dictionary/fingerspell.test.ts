@@ -33,8 +33,8 @@ describe('fingerspell', () => {
   it('skips characters the alphabet lacks with a located warning, and spaces and hyphens silently', () => {
     const r = fingerspell('a7-b ω', ase);
     expect(r.letters.map((l) => l.char)).toEqual(['a', '7', 'b']);
-    expect(r.diagnostics.map((d) => [d.severity, d.code, d.offset])).toEqual([['warning', 'fingerspell-unknown-character', 5]]);
-    expect(fingerspell('α7', gss).diagnostics.map((d) => [d.code, d.offset])).toEqual([['fingerspell-unknown-character', 1]]);
+    expect(r.diagnostics.map((d) => [d.severity, d.code, d.offset])).toEqual([['warning', 'fingerspell.unknown-character', 5]]);
+    expect(fingerspell('α7', gss).diagnostics.map((d) => [d.code, d.offset])).toEqual([['fingerspell.unknown-character', 1]]);
   });
   it('is the fallback for words without an entry', () => {
     const segments = new Lexicon([BUNDLED_ASE]).segment('hello my name is Zoe', { language: 'ase' });

@@ -73,15 +73,15 @@ describe('the viseme track in the clip', () => {
   it('a word it cannot pronounce is left unmouthed with a warning; the others are mouthed', () => {
     const signs = signsWith('zzqx hello');
     const clip = synthesize(signs, { mouthing: { pronunciations: pron(englishWords(signs)) } });
-    expect(clip.diagnostics.filter((d) => d.code === 'mouthing.unknown-word').map((d) => d.message)).toEqual([
-      'sign 1: "zzqx" cannot be pronounced (not in the pronouncing dictionary); it is not mouthed',
+    expect(clip.diagnostics.filter((d) => d.code === 'mouthing.unknown-word').map((d) => [d.sign, d.message])).toEqual([
+      [0, '"zzqx" cannot be pronounced (not in the pronouncing dictionary); it is not mouthed'],
     ]);
     const s = clip.spans[0]!;
     expect(runs(select1(clip.visemes!, s.start, s.end))).toEqual(arpabetVisemes(dictionary.hello!));
     // A long gloss of unknown words: one warning for the sign, naming the first five.
     const long = synthesize(signsWith(Array.from({ length: 12 }, (_, i) => `qq${'x'.repeat(i + 1)}`).join(' ')), { mouthing: {} });
-    expect(long.diagnostics.filter((d) => d.code === 'mouthing.unknown-word').map((d) => d.message)).toEqual([
-      'sign 1: "qqx", "qqxx", "qqxxx", "qqxxxx", "qqxxxxx" and 7 more cannot be pronounced (no letter-to-sound rule, or not in the pronouncing dictionary); they are not mouthed',
+    expect(long.diagnostics.filter((d) => d.code === 'mouthing.unknown-word').map((d) => [d.sign, d.message])).toEqual([
+      [0, '"qqx", "qqxx", "qqxxx", "qqxxxx", "qqxxxxx" and 7 more cannot be pronounced (no letter-to-sound rule, or not in the pronouncing dictionary); they are not mouthed'],
     ]);
     expect(long.visemes).toBeUndefined();
   });

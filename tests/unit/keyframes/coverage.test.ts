@@ -59,7 +59,7 @@ describe('coverage of the ISWA symbol set', () => {
           break;
         }
         const clip = synthesize([written], { holdFrames: 0 });
-        reason = clip.diagnostics.find((d) => d.code === 'synth.not-animated' && d.message.includes(`: ${form} not animated`))?.message.split('not animated: ')[1];
+        reason = clip.diagnostics.find((d) => d.code === 'synth.not-animated' && d.sign === 0 && d.message.startsWith(`${form} not animated`))?.message.split('not animated: ')[1];
         if (reason || !sameClip(clip, plain)) {
           moved = !reason;
           break;

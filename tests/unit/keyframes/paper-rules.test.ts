@@ -160,7 +160,9 @@ describe('sentences: neutral → sign → … → neutral', () => {
     const broken = { lane: 'M', max: [500, 500], symbols: null } as unknown as NonNullable<typeof a>;
     const clip = synthesize([a!, broken, b!], options);
     expect(clip.spans.map((s) => s.sign)).toEqual([0, 2]);
-    expect(clip.diagnostics.find((d) => d.code === 'synth.failed')?.message).toMatch(/^sign 2 could not be animated/);
+    const failed = clip.diagnostics.find((d) => d.code === 'synth.failed');
+    expect(failed?.sign).toBe(1); // the second sign, 0-based
+    expect(failed?.message).toMatch(/^could not be animated/);
   });
 
   it('punctuation is a pause, not a sign', () => {

@@ -88,11 +88,11 @@ describe('decodeBap', () => {
     const { value, diagnostics } = decodeBap(`3.2 v.bap 25 1\n${maskLine(186, [4])}\n0 314\n`);
     expect(value.version).toBe('3.2');
     expect(value.clip.bap[3]).toBe(314);
-    expect(diagnostics).toMatchObject([{ code: 'unconfirmed-unit', severity: 'warning', line: 1, column: 1 }]);
+    expect(diagnostics).toMatchObject([{ code: 'fba.unconfirmed-unit', severity: 'warning', line: 1, column: 1 }]);
   });
 
   it('warns about an unknown version and reads it as 3.1', () => {
-    expect(codes(`4.0 v.bap 25 1\n${maskLine(186)}\n0\n`)).toEqual([['unknown-version', 1, 'warning']]);
+    expect(codes(`4.0 v.bap 25 1\n${maskLine(186)}\n0\n`)).toEqual([['fba.unknown-version', 1, 'warning']]);
   });
 
   it('locates malformed lines: tokens, counts, frame numbers, header count', () => {
@@ -106,34 +106,34 @@ describe('decodeBap', () => {
     ].join('\n');
     const { value, diagnostics } = decodeBap(text);
     expect(diagnostics.map((d) => [d.code, d.line, d.column, d.severity])).toEqual([
-      ['not-integer', 3, 3, 'error'],
-      ['not-integer', 3, 5, 'warning'],
-      ['mask-length', 4, 1, 'error'],
-      ['frame-number', 5, 1, 'error'],
-      ['value-count', 5, 1, 'error'],
-      ['mask-token', 6, 1, 'error'],
-      ['missing-values', 6, 1, 'error'],
-      ['frame-count', 1, 1, 'error'],
+      ['fba.not-integer', 3, 3, 'error'],
+      ['fba.not-integer', 3, 5, 'warning'],
+      ['fba.mask-length', 4, 1, 'error'],
+      ['fba.frame-number', 5, 1, 'error'],
+      ['fba.value-count', 5, 1, 'error'],
+      ['fba.mask-token', 6, 1, 'error'],
+      ['fba.missing-values', 6, 1, 'error'],
+      ['fba.frame-count', 1, 1, 'error'],
     ]);
     expect(value.clip.frameCount).toBe(2);
     expect([value.clip.bap[0], value.clip.bap[1], value.clip.bap[186]]).toEqual([0, 13, 1]);
   });
 
   it('reports a value line too short for its mask', () => {
-    expect(codes(`3.1 s.bap 10 1\n${maskLine(186, [1, 2, 3])}\n0 1 2\n`)).toEqual([['value-count', 3, 'error']]);
+    expect(codes(`3.1 s.bap 10 1\n${maskLine(186, [1, 2, 3])}\n0 1 2\n`)).toEqual([['fba.value-count', 3, 'error']]);
   });
 
   it('reads a file without header, with a default frame rate', () => {
     const { value, diagnostics } = decodeBap(`${maskLine(186, [1])}\n0 9\n`);
-    expect(diagnostics.map((d) => [d.code, d.line])).toEqual([['missing-header', 1]]);
+    expect(diagnostics.map((d) => [d.code, d.line])).toEqual([['fba.missing-header', 1]]);
     expect(value.clip).toMatchObject({ frameCount: 1, frameRate: 25 });
     expect(value.clip.bap[0]).toBe(9);
   });
 
   it('locates a bad header field and an empty file', () => {
-    expect(decodeBap('3.1 x.bap fast 0\n').diagnostics).toMatchObject([{ code: 'bad-header', line: 1, column: 11 }]);
-    expect(codes('')).toEqual([['missing-header', 1, 'error']]);
-    expect(codes('# nothing\n\n')).toEqual([['missing-header', 1, 'error']]);
+    expect(decodeBap('3.1 x.bap fast 0\n').diagnostics).toMatchObject([{ code: 'fba.bad-header', line: 1, column: 11 }]);
+    expect(codes('')).toEqual([['fba.missing-header', 1, 'error']]);
+    expect(codes('# nothing\n\n')).toEqual([['fba.missing-header', 1, 'error']]);
   });
 
   it('never throws on arbitrary text', () => {

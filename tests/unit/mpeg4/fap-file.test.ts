@@ -68,8 +68,8 @@ describe('decodeFap', () => {
   it('reports a viseme with too few values and a 186-token mask, with line numbers', () => {
     const text = `2.1 bad.fap 25 2\n${maskLine(68, [1])}\n0 1 2 3\n${maskLine(186)}\n1\n`;
     expect(decodeFap(text).diagnostics.map((d) => [d.code, d.line])).toEqual([
-      ['value-count', 3],
-      ['mask-length', 4],
+      ['fba.value-count', 3],
+      ['fba.mask-length', 4],
     ]);
     expect([...(decodeFap(text).value.clip.visemes ?? [])]).toEqual([-1, 0, 0, 0, -1, 0, 0, 0]);
   });
@@ -77,9 +77,9 @@ describe('decodeFap', () => {
   it('reports frame numbers out of order and a header count that differs', () => {
     const text = `2.1 o.fap 25 3\n${maskLine(68)}\n1\n${maskLine(68)}\n0\n`;
     expect(decodeFap(text).diagnostics.map((d) => [d.code, d.line])).toEqual([
-      ['frame-number', 3],
-      ['frame-number', 5],
-      ['frame-count', 1],
+      ['fba.frame-number', 3],
+      ['fba.frame-number', 5],
+      ['fba.frame-count', 1],
     ]);
   });
 });
@@ -89,9 +89,9 @@ describe('decodeFap value ranges', () => {
     const text = `2.1 r.fap 25 1\n${maskLine(68, [1, 2])}\n0 15 0 64 0 7 10 0 0 0 1\n`;
     const { value, diagnostics } = decodeFap(text);
     expect(diagnostics.map((d) => [d.code, d.line, d.column, d.severity])).toEqual([
-      ['value-range', 3, 3, 'warning'],
-      ['value-range', 3, 8, 'warning'],
-      ['value-range', 3, 13, 'warning'],
+      ['fba.value-range', 3, 3, 'warning'],
+      ['fba.value-range', 3, 8, 'warning'],
+      ['fba.value-range', 3, 13, 'warning'],
     ]);
     expect([...(value.clip.visemes ?? [])]).toEqual([15, 0, 64, 0]);
   });
