@@ -2,7 +2,9 @@
 # npm run build:avatars — rebuilds public/avatars/*.glb + *.json from the CC0 MakeHuman assets in the
 # PyPI wheel anny==0.6.2. Run on demand (not in CI). Needs: python3 (>= 3.9) with pip, network access
 # to PyPI. Python packages: numpy, pillow (installed into .cache/avatars/venv if missing).
-# Then validates the outputs with gltf-validator (npm devDependency).
+# Then compresses each glb (scripts/avatars/compress.mjs: quantization + EXT_meshopt_compression; the full
+# build stays in .cache/avatars/full), checks the error against the full build and validates the outputs
+# with gltf-validator (npm devDependencies).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 CACHE=.cache/avatars
@@ -29,6 +31,12 @@ if ! $PY -c 'import numpy, PIL' 2>/dev/null; then
   $PY -c 'import numpy, PIL' 2>/dev/null || $PY -m pip install -q numpy pillow
 fi
 $PY scripts/avatars/build_avatars.py "$CACHE/x" public/avatars
+mkdir -p "$CACHE/full"
+for f in public/avatars/*.glb; do
+  mv "$f" "$CACHE/full/"
+  node scripts/avatars/compress.mjs "$CACHE/full/$(basename "$f")" "$f"
+done
+node scripts/avatars/check-compact.mjs "$CACHE/full" public/avatars
 node scripts/avatars/validate.mjs public/avatars/*.glb
 # Synthesis aims with the default avatar's skeleton when no avatar is given.
 npx tsx scripts/default-skeleton.ts

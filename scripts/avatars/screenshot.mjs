@@ -19,6 +19,7 @@ const page = `<!doctype html><html><head><style>html,body{margin:0;background:#d
 </head><body><script type="module">
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
 renderer.setSize(720, 960);
 renderer.outputColorSpace = THREE.SRGBColorSpace;
@@ -34,7 +35,7 @@ const rim = new THREE.DirectionalLight(0xffffff, 0.7); rim.position.set(0, 2, -3
 const camera = new THREE.PerspectiveCamera(30, 720 / 960, 0.01, 20);
 window.shoot = async (url, view, morphs, pose, markers) => {
   for (const c of [...scene.children]) if (c.userData.avatar) scene.remove(c);
-  const gltf = await new GLTFLoader().loadAsync(url);
+  const gltf = await new GLTFLoader().setMeshoptDecoder(MeshoptDecoder).loadAsync(url);
   gltf.scene.userData.avatar = true;
   scene.add(gltf.scene);
   gltf.scene.updateMatrixWorld(true);

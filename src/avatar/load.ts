@@ -2,18 +2,28 @@
 // renderer; textures are dropped in Node, where there is no image decoder).
 import type { Object3D } from 'three';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { MeshoptDecoder } from 'three/examples/jsm/libs/meshopt_decoder.module.js';
 import { bindAvatar, type Avatar } from './binding.ts';
 import { withoutTextures } from './glb.ts';
 import type { AvatarProfile } from './profile.ts';
 import type { HAnimJointName } from '../../tables/hanim-joints.ts';
 import { detectScheme, profileFromScene, vrmHumanBones } from './retarget.ts';
 
+/**
+ * A GLTFLoader that also reads EXT_meshopt_compression (the committed avatars are compressed at build
+ * time, scripts/avatars/compress.mjs); KHR_mesh_quantization needs no decoder. Use it wherever a glb
+ * is parsed, in the browser and in Node.
+ */
+export function gltfLoader(): GLTFLoader {
+  return new GLTFLoader().setMeshoptDecoder(MeshoptDecoder);
+}
+
 /** Parses GLB bytes into a three.js glTF result. */
 export function parseGlb(glb: ArrayBuffer | Uint8Array): Promise<GLTF> {
   const inBrowser = typeof document !== 'undefined';
   const bytes = inBrowser ? (glb instanceof Uint8Array ? glb : new Uint8Array(glb)) : withoutTextures(glb);
   const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
-  return new Promise((resolve, reject) => new GLTFLoader().parse(buffer, '', resolve, reject));
+  return new Promise((resolve, reject) => gltfLoader().parse(buffer, '', resolve, reject));
 }
 
 /**

@@ -5,7 +5,8 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import { readFileSync, readdirSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import * as THREE from 'three';
-import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { gltfLoader } from '../../../src/avatar/load.ts';
 import validator from 'gltf-validator';
 import { HANIM_SITES } from '../../../tables/hanim-joints.ts';
 
@@ -56,7 +57,7 @@ interface Profile {
 
 function load(buf: Buffer): Promise<GLTF> {
   const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength) as ArrayBuffer;
-  return new Promise((res, rej) => new GLTFLoader().parse(ab, '', res, rej));
+  return new Promise((res, rej) => gltfLoader().parse(ab, '', res, rej));
 }
 
 describe.each(names)('avatar %s', (name) => {

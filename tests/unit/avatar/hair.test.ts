@@ -4,13 +4,14 @@
 import { describe, it, expect, beforeAll } from 'vitest';
 import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
-import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { gltfLoader } from '../../../src/avatar/load.ts';
 import { AVATARS } from './helpers.ts';
 
 function load(name: string): Promise<GLTF> {
   const buf = readFileSync(`public/avatars/${name}.glb`);
   const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength) as ArrayBuffer;
-  return new Promise((res, rej) => new GLTFLoader().parse(ab, '', res, rej));
+  return new Promise((res, rej) => gltfLoader().parse(ab, '', res, rej));
 }
 
 /** Triangles of a material (bind-pose positions), over every mesh; vertices welded by position (the build

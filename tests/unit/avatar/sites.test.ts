@@ -4,7 +4,8 @@
 import { describe, it, expect, beforeAll } from 'vitest';
 import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
-import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { gltfLoader } from '../../../src/avatar/load.ts';
 import { HANIM_JOINTS, HANIM_SITES, type HAnimSiteName } from '../../../tables/hanim-joints.ts';
 import { skeletonFromProfile } from '../../../src/avatar/profile.ts';
 import type { Vec3 } from '../../../src/kinematics/quat.ts';
@@ -17,7 +18,7 @@ const NAMES = Object.keys(HANIM_SITES) as HAnimSiteName[];
 function load(name: string): Promise<GLTF> {
   const buf = readFileSync(`public/avatars/${name}.glb`);
   const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength) as ArrayBuffer;
-  return new Promise((res, rej) => new GLTFLoader().parse(ab, '', res, rej));
+  return new Promise((res, rej) => gltfLoader().parse(ab, '', res, rej));
 }
 const norm = (a: Vec3) => Math.hypot(a[0], a[1], a[2]);
 
