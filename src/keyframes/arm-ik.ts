@@ -91,8 +91,8 @@ const elbowRotation = (phi: number): Quat => axisAngle([-1, 0, 0], phi);
  * |u + R(φ)·f|² = |u|² + |f|² + 2(C + A·cos φ + B·sin φ) with u, f the rest upper arm and forearm.
  */
 function elbowFlexion(upper: Readonly<Vec3>, fore: Readonly<Vec3>, distance: number): number {
-  const [ux, uy, uz] = upper;
-  const [fx, fy, fz] = fore;
+  const ux = upper[0], uy = upper[1], uz = upper[2];
+  const fx = fore[0], fy = fore[1], fz = fore[2];
   const C = ux * fx;
   const A = uy * fy + uz * fz;
   const B = uy * fz - uz * fy;
@@ -139,7 +139,7 @@ export function solveArm(chain: ArmChain, pose: Pose, effector: Readonly<Vec3>, 
 /** `hand` is the turn aimed at (on a second pass, the reachable one), `asked` the turn written. */
 function solveWrist(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget: Vec3, hand: Quat, asked: Readonly<Quat>, swivels: readonly number[], previous: number | undefined): ArmSolution {
   const toWrist = sub(wristTarget, shoulderAt);
-  const reach = Math.hypot(...chain.upper) + Math.hypot(...chain.fore);
+  const reach = Math.hypot(chain.upper[0], chain.upper[1], chain.upper[2]) + Math.hypot(chain.fore[0], chain.fore[1], chain.fore[2]);
   const distance = Math.min(Math.max(Math.hypot(...toWrist), reach * 0.3), reach * 0.9995);
   const v1 = unit(toWrist);
   const outward: Vec3 = [chain.side === 'l' ? 0.35 : -0.35, -1, -0.15];
@@ -154,32 +154,55 @@ function solveWrist(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget
     const target = fromBasis(v1, v2, cross(v1, v2));
     // The forearm's roll moves the wrist a little (the forearm is not exactly on its twist axis):
     // solve the bend with no roll, find the roll, and solve the bend again with it.
-    let roll: Readonly<Quat> = IDENTITY;
-    let solution: ArmSolution | undefined;
-    for (let pass = 0; pass < 2; pass++) {
-      const fore = rotate(roll, chain.fore);
-      const bend = elbowRotation(elbowFlexion(chain.upper, fore, distance));
-      // Upper-arm frame in the default pose: along shoulder→wrist, and the elbow off that line.
-      const b = add(chain.upper, rotate(bend, fore));
-      const u1 = unit(b);
-      const u2 = unit(sub(chain.upper, scale(u1, dot(chain.upper, u1))));
-      const armWorld = mul(target, conjugate(fromBasis(u1, u2, cross(u1, u2))));
-      const shoulder = mul(inverseParent, armWorld);
-      const forearm = limitedForearm(chain, mul(conjugate(mul(armWorld, bend)), hand));
-      // Humeral rotation past about 70° either way is a strain too.
-      const humeral = decompose(shoulder).y;
-      const jump = previous === undefined ? 0 : 2 * (swivel - previous) ** 2;
-      const elbow = mul(bend, forearm.roll);
-      // The turn the limits leave undone, measured on the whole hand (radians).
-      const turnMiss = angleBetween(mul(mul(armWorld, elbow), forearm.wrist), asked);
-      const rise = Math.max(0, unit(rotate(armWorld, chain.upper))[1]);
-      const strain = OUTSIDE_WEIGHT * turnMiss ** 2 + ELBOW_RISE_WEIGHT * rise ** 2 + forearm.cost + 0.15 * (swivel / 1.2) ** 2 + (humeral / 1.3) ** 4 + jump;
-      solution = { shoulder, elbow, wrist: forearm.wrist, miss: 0, strain, swivel, turnMiss };
-      roll = forearm.roll;
-    }
-    if (!best || solution!.strain < best.strain) best = solution;
+    const roll = forearmRoll(chain, aimArm(chain, target, IDENTITY, distance, hand).wanted);
+    const { bend, armWorld, wanted } = aimArm(chain, target, roll, distance, hand);
+    const shoulder = mul(inverseParent, armWorld);
+    const forearm = limitedForearm(chain, wanted);
+    // Humeral rotation past about 70° either way is a strain too.
+    const humeral = decompose(shoulder).y;
+    const jump = previous === undefined ? 0 : 2 * (swivel - previous) ** 2;
+    const elbow = mul(bend, forearm.roll);
+    // The turn the limits leave undone, measured on the whole hand (radians).
+    const turnMiss = angleBetween(mul(mul(armWorld, elbow), forearm.wrist), asked);
+    const rise = Math.max(0, unit(rotate(armWorld, chain.upper))[1]);
+    const strain = OUTSIDE_WEIGHT * turnMiss ** 2 + ELBOW_RISE_WEIGHT * rise ** 2 + forearm.cost + 0.15 * (swivel / 1.2) ** 2 + (humeral / 1.3) ** 4 + jump;
+    if (!best || strain < best.strain) best = { shoulder, elbow, wrist: forearm.wrist, miss: 0, strain, swivel, turnMiss };
   }
   return best!;
+}
+
+/**
+ * The upper arm aimed along the swivel frame `target` (shoulder→wrist line and elbow direction,
+ * world) with the forearm rolled by `roll`, the wrist `distance` from the shoulder: the elbow bend,
+ * the upper arm's world rotation, and the turn of `hand` left for the forearm and wrist (relative
+ * to the unrolled forearm).
+ */
+function aimArm(chain: ArmChain, target: Quat, roll: Readonly<Quat>, distance: number, hand: Readonly<Quat>): { bend: Quat; armWorld: Quat; wanted: Quat } {
+  const fore = rotate(roll, chain.fore);
+  const bend = elbowRotation(elbowFlexion(chain.upper, fore, distance));
+  // Upper-arm frame in the default pose: along shoulder→wrist, and the elbow off that line.
+  const b = add(chain.upper, rotate(bend, fore));
+  const u1 = unit(b);
+  const u2 = unit(sub(chain.upper, scale(u1, dot(chain.upper, u1))));
+  const armWorld = mul(target, conjugate(fromBasis(u1, u2, cross(u1, u2))));
+  return { bend, armWorld, wanted: mul(conjugate(mul(armWorld, bend)), hand) };
+}
+
+/** The forearm and wrist BAPs of each side, looked up once (solveWrist asks per swivel). */
+const FOREARM_BAPS = { r: { elbow: JOINT_BAPS.get('r_elbow')!, wrist: JOINT_BAPS.get('r_wrist')! }, l: { elbow: JOINT_BAPS.get('l_elbow')!, wrist: JOINT_BAPS.get('l_wrist')! } } as const;
+
+/** The forearm's pronation of limitedForearm alone, BAP-signed and within its range (radians). */
+function forearmTwist(chain: ArmChain, wanted: Quat): number {
+  const x = wanted[0], y = wanted[1], z = wanted[2], w = wanted[3];
+  // Matrix entries of the wanted rotation for the Y·X·Z split.
+  const m02 = 2 * (x * z + y * w);
+  const m22 = 1 - 2 * (x * x + y * y);
+  return clamp(Math.atan2(m02, m22) * FOREARM_BAPS[chain.side].elbow.sign.y, WRIST_RANGE.twist);
+}
+
+/** The roll of limitedForearm alone (what the bend is solved again with). */
+function forearmRoll(chain: ArmChain, wanted: Quat): Quat {
+  return axisAngle([0, 1, 0], forearmTwist(chain, wanted) * FOREARM_BAPS[chain.side].elbow.sign.y);
 }
 
 /**
@@ -189,25 +212,20 @@ function solveWrist(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget
  * its range; the cost says how hard (or, past the range, how far off) the pose is.
  */
 function limitedForearm(chain: ArmChain, wanted: Quat): { roll: Quat; wrist: Quat; cost: number } {
-  const elbow = JOINT_BAPS.get(`${chain.side}_elbow`)!;
-  const wristBaps = JOINT_BAPS.get(`${chain.side}_wrist`)!;
-  const [x, y, z, w] = wanted;
+  const { elbow, wrist: wristBaps } = FOREARM_BAPS[chain.side];
+  const x = wanted[0], y = wanted[1], z = wanted[2], w = wanted[3];
   // Matrix entries of the wanted rotation for the Y·X·Z split.
-  const m02 = 2 * (x * z + y * w);
   const m10 = 2 * (x * y + z * w);
   const m11 = 1 - 2 * (x * x + z * z);
   const m12 = 2 * (y * z - x * w);
-  const m22 = 1 - 2 * (x * x + y * y);
   const pRaw = Math.asin(Math.max(-1, Math.min(1, -m12)));
   const fRaw = Math.atan2(m10, m11);
-  const tRaw = Math.atan2(m02, m22);
   // BAP-signed: positive flexion toward the palm, radial pivot, pronation.
   const flex = fRaw * wristBaps.sign.z;
   const pivot = pRaw * wristBaps.sign.x;
-  const twist = tRaw * elbow.sign.y;
   const f = clamp(flex, WRIST_RANGE.flexion);
   const p = clamp(pivot, WRIST_RANGE.pivot);
-  const t = clamp(twist, WRIST_RANGE.twist);
+  const t = forearmTwist(chain, wanted);
   // Comfort only: what the limits leave undone is measured on the whole hand by the caller.
   const cost = (f / 1.2) ** 2 + (p / 0.5) ** 2 + (t / 1.3) ** 2;
   return {

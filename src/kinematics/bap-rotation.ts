@@ -57,7 +57,7 @@ export function jointRotation(row: ArrayLike<number>, offset: number, baps: Join
  * Axes a joint lacks must be zero in q for an exact answer; they are dropped.
  */
 export function decompose(q: Readonly<Quat>): { x: number; y: number; z: number } {
-  const [x, y, z, w] = q;
+  const x = q[0], y = q[1], z = q[2], w = q[3];
   // Rotation matrix entries needed: R00, R01, R02, R11, R21.
   const r00 = 1 - 2 * (y * y + z * z);
   const r01 = 2 * (x * y - z * w);

@@ -14,8 +14,10 @@ export function axisAngle(axis: Readonly<Vec3>, angle: number): Quat {
 
 /** a·b: b applied first, then a. */
 export function mul(a: Readonly<Quat>, b: Readonly<Quat>): Quat {
-  const [ax, ay, az, aw] = a;
-  const [bx, by, bz, bw] = b;
+  // Indexed reads, not destructuring: this is the hottest function of synthesis, and destructuring
+  // runs the array iterator where V8 cannot prove the tuple's shape.
+  const ax = a[0], ay = a[1], az = a[2], aw = a[3];
+  const bx = b[0], by = b[1], bz = b[2], bw = b[3];
   return [
     aw * bx + ax * bw + ay * bz - az * by,
     aw * by - ax * bz + ay * bw + az * bx,
@@ -35,7 +37,7 @@ export function normalize(q: Readonly<Quat>): Quat {
 
 /** Rotates vector v by q. Example: rotate(axisAngle([0, 0, 1], Math.PI / 2), [1, 0, 0]) ≈ [0, 1, 0] */
 export function rotate(q: Readonly<Quat>, v: Readonly<Vec3>): Vec3 {
-  const [x, y, z, w] = q;
+  const x = q[0], y = q[1], z = q[2], w = q[3];
   // t = 2·(q.xyz × v); v' = v + w·t + q.xyz × t
   const tx = 2 * (y * v[2] - z * v[1]);
   const ty = 2 * (z * v[0] - x * v[2]);
@@ -45,7 +47,7 @@ export function rotate(q: Readonly<Quat>, v: Readonly<Vec3>): Vec3 {
 
 /** Spherical linear interpolation, shortest path. */
 export function slerp(a: Readonly<Quat>, b: Readonly<Quat>, t: number): Quat {
-  let [bx, by, bz, bw] = b;
+  let bx = b[0], by = b[1], bz = b[2], bw = b[3];
   let cos = a[0] * bx + a[1] * by + a[2] * bz + a[3] * bw;
   if (cos < 0) {
     cos = -cos;
@@ -76,9 +78,9 @@ export function fromTo(from: Readonly<Vec3>, to: Readonly<Vec3>): Quat {
 
 /** Rotation whose columns are the given orthonormal axes (images of X, Y, Z). */
 export function fromBasis(x: Readonly<Vec3>, y: Readonly<Vec3>, z: Readonly<Vec3>): Quat {
-  const [m00, m10, m20] = x;
-  const [m01, m11, m21] = y;
-  const [m02, m12, m22] = z;
+  const m00 = x[0], m10 = x[1], m20 = x[2];
+  const m01 = y[0], m11 = y[1], m21 = y[2];
+  const m02 = z[0], m12 = z[1], m22 = z[2];
   const trace = m00 + m11 + m22;
   if (trace > 0) {
     const s = 0.5 / Math.sqrt(trace + 1);
