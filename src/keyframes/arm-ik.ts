@@ -148,14 +148,19 @@ function solveWrist(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget
   pole = unit(pole);
 
   const inverseParent = conjugate(parent);
+  // The forearm's roll moves the wrist a little (the forearm is not exactly on its twist axis):
+  // solve the bend with no roll, find the roll, and solve the bend again with it. The unrolled
+  // bend is the same for every swivel.
+  const unrolled = upperArm(chain, IDENTITY, distance);
   let best: ArmSolution | undefined;
   for (const swivel of swivels) {
     const v2 = rotate(axisAngle(v1, swivel), pole);
     const target = fromBasis(v1, v2, cross(v1, v2));
-    // The forearm's roll moves the wrist a little (the forearm is not exactly on its twist axis):
-    // solve the bend with no roll, find the roll, and solve the bend again with it.
-    const roll = forearmRoll(chain, aimArm(chain, target, IDENTITY, distance, hand).wanted);
-    const { bend, armWorld, wanted } = aimArm(chain, target, roll, distance, hand);
+    const roll = forearmRoll(chain, mul(conjugate(mul(mul(target, unrolled.fromRest), unrolled.bend)), hand));
+    const rolled = upperArm(chain, roll, distance);
+    const bend = rolled.bend;
+    const armWorld = mul(target, rolled.fromRest);
+    const wanted = mul(conjugate(mul(armWorld, bend)), hand);
     const shoulder = mul(inverseParent, armWorld);
     const forearm = limitedForearm(chain, wanted);
     // Humeral rotation past about 70° either way is a strain too.
@@ -172,20 +177,17 @@ function solveWrist(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget
 }
 
 /**
- * The upper arm aimed along the swivel frame `target` (shoulder→wrist line and elbow direction,
- * world) with the forearm rolled by `roll`, the wrist `distance` from the shoulder: the elbow bend,
- * the upper arm's world rotation, and the turn of `hand` left for the forearm and wrist (relative
- * to the unrolled forearm).
+ * The elbow bend (local) that puts the wrist `distance` from the shoulder with the forearm rolled by
+ * `roll`, and the turn from the default pose's upper-arm frame (along shoulder→wrist, the elbow off
+ * that line) to the swivel frame's axes: the upper arm's world rotation is swivelFrame · fromRest.
  */
-function aimArm(chain: ArmChain, target: Quat, roll: Readonly<Quat>, distance: number, hand: Readonly<Quat>): { bend: Quat; armWorld: Quat; wanted: Quat } {
+function upperArm(chain: ArmChain, roll: Readonly<Quat>, distance: number): { bend: Quat; fromRest: Quat } {
   const fore = rotate(roll, chain.fore);
   const bend = elbowRotation(elbowFlexion(chain.upper, fore, distance));
-  // Upper-arm frame in the default pose: along shoulder→wrist, and the elbow off that line.
   const b = add(chain.upper, rotate(bend, fore));
   const u1 = unit(b);
   const u2 = unit(sub(chain.upper, scale(u1, dot(chain.upper, u1))));
-  const armWorld = mul(target, conjugate(fromBasis(u1, u2, cross(u1, u2))));
-  return { bend, armWorld, wanted: mul(conjugate(mul(armWorld, bend)), hand) };
+  return { bend, fromRest: conjugate(fromBasis(u1, u2, cross(u1, u2))) };
 }
 
 /** The forearm and wrist BAPs of each side, looked up once (solveWrist asks per swivel). */

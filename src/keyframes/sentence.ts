@@ -3,7 +3,7 @@
 // by quaternion slerp with ease in/out (default) or each BAP linearly (the paper); FAPs linearly.
 import { BAP_COUNT, FAP_COUNT, type FbaClip } from '../mpeg4/clip.ts';
 import { jointRotation, writeJointRotation } from '../kinematics/bap-rotation.ts';
-import { slerp } from '../kinematics/quat.ts';
+import { slerp, type Quat } from '../kinematics/quat.ts';
 import type { Diagnostic } from '../diagnostic.ts';
 import type { Rig, SignFrames } from './sign-frames.ts';
 
@@ -47,9 +47,10 @@ export function assemble(parts: readonly Part[], rig: Rig, options: SentenceOpti
   const transition = (toBap: Int32Array, toFap: Int32Array, toFrame: number) => {
     // Frames at, …, at+T−1 blend from the frame before `at` to the target row.
     const prev = at - 1;
+    const turning = options.interpolation === 'slerp' ? turningJoints(bap, prev, toBap, toFrame, rig) : [];
     for (let i = 0; i < T; i++) {
       const u = (i + 1) / (T + 1);
-      blendRow(bap, prev, toBap, toFrame, bap, at + i, u, rig, options.interpolation);
+      blendRow(bap, prev, toBap, toFrame, bap, at + i, u, turning, options.interpolation);
       for (let c = 0; c < FAP_COUNT; c++) {
         const a = fap[prev * FAP_COUNT + c]!;
         const b = toFap[toFrame * FAP_COUNT + c]!;
@@ -95,8 +96,33 @@ export function assemble(parts: readonly Part[], rig: Rig, options: SentenceOpti
   return { frameRate: options.frameRate, frameCount: at, bap: bap.subarray(0, at * BAP_COUNT).slice(), bapMask, fap: fap.subarray(0, at * FAP_COUNT).slice(), fapMask, spans, diagnostics };
 }
 
+/** A joint a transition turns: its BAP columns and its rotations at both ends. */
+interface Turning {
+  baps: Rig['driven'][number]['baps'];
+  from: Readonly<Quat>;
+  to: Readonly<Quat>;
+}
+
+/** The driven joints not at rest on both sides of a transition (the rest blend linearly to zeros),
+ * with their two rotations: the same for every frame of the transition, so read once. */
+function turningJoints(a: Int32Array, aFrame: number, b: Int32Array, bFrame: number, rig: Rig): Turning[] {
+  const rowA = a.subarray(aFrame * BAP_COUNT, (aFrame + 1) * BAP_COUNT);
+  const rowB = b.subarray(bFrame * BAP_COUNT, (bFrame + 1) * BAP_COUNT);
+  const turning: Turning[] = [];
+  for (const d of rig.driven) {
+    if (still(rowA, d.baps) && still(rowB, d.baps)) continue;
+    turning.push({ baps: d.baps, from: jointRotation(rowA, 0, d.baps), to: jointRotation(rowB, 0, d.baps) });
+  }
+  return turning;
+}
+
+const still = (row: Int32Array, baps: Turning['baps']) => {
+  const { x, y, z } = baps.column;
+  return (x < 0 || row[x] === 0) && (y < 0 || row[y] === 0) && (z < 0 || row[z] === 0);
+};
+
 /** One blended BAP row: per joint slerp of the two rotations (eased), or linear per BAP. */
-function blendRow(a: Int32Array, aFrame: number, b: Int32Array, bFrame: number, out: Int32Array, outFrame: number, u: number, rig: Rig, mode: 'slerp' | 'linear') {
+function blendRow(a: Int32Array, aFrame: number, b: Int32Array, bFrame: number, out: Int32Array, outFrame: number, u: number, turning: readonly Turning[], mode: 'slerp' | 'linear') {
   const ao = aFrame * BAP_COUNT;
   const bo = bFrame * BAP_COUNT;
   const oo = outFrame * BAP_COUNT;
@@ -107,13 +133,5 @@ function blendRow(a: Int32Array, aFrame: number, b: Int32Array, bFrame: number, 
   const e = ease(u);
   // Translations and joints the avatar lacks blend linearly; the rest by slerp.
   for (let c = 0; c < BAP_COUNT; c++) out[oo + c] = Math.round(a[ao + c]! + (b[bo + c]! - a[ao + c]!) * e);
-  const rowA = a.subarray(ao, ao + BAP_COUNT);
-  const rowB = b.subarray(bo, bo + BAP_COUNT);
-  const rowOut = out.subarray(oo, oo + BAP_COUNT);
-  for (const d of rig.driven) {
-    const { x, y, z } = d.baps.column;
-    const still = (row: Int32Array) => (x < 0 || row[x] === 0) && (y < 0 || row[y] === 0) && (z < 0 || row[z] === 0);
-    if (still(rowA) && still(rowB)) continue; // at rest on both sides: the linear pass already wrote zeros
-    writeJointRotation(slerp(jointRotation(rowA, 0, d.baps), jointRotation(rowB, 0, d.baps), e), d.baps, rowOut, 0);
-  }
+  for (const t of turning) writeJointRotation(slerp(t.from, t.to, e), t.baps, out, oo);
 }
