@@ -1,9 +1,12 @@
 // Trunk and limb symbols (S36D–S37E) of one sign box → BAP key frames from tables/body-symbols.ts
+// (expanded by ./body-variants.ts)
 // (shoulder raise, torso lean, bend, twist, tilt from the hips). Several symbols merge as face symbols
 // do (src/interpret/face.ts): the longest symbol sets the key-frame count, shorter ones hold their last
 // key frame, a BAP driven by two symbols is taken from the later one with a note.
 import type { SignSymbol } from '../notation/types.ts';
-import { BODY_RANGE, BODY_SYMBOLS, variantKey, type BodySymbolRow } from '../../tables/body-symbols.ts';
+import { BODY_RANGE } from '../../tables/body-symbols.ts';
+import { BODY_SYMBOLS, type BodySymbolRow } from './body-variants.ts';
+import { variantKey } from './symbol-variants.ts';
 import { mergeTracks, type NotAnimated, type Track } from './face.ts';
 
 export interface BodyResult {

@@ -1,6 +1,6 @@
 // Head and face symbols (S2FF–S36C) of one sign box → FAP key frames (plus head/neck BAP key frames),
 // the paper's §2.3: each symbol's key frames come from a predefined lookup table
-// (tables/face-symbols.ts); several symbols driving different FAPs are merged into the same key frames.
+// (tables/face-symbols.ts, expanded by ./face-variants.ts); several symbols driving different FAPs are merged into the same key frames.
 //
 // Merging rules:
 // - key frame i of the result takes key frame i of every symbol; a symbol with fewer key frames holds its
@@ -11,7 +11,9 @@
 //   its first appearance);
 // - unidirectional FAPs (open_jaw, thrust_jaw, lift cheeks, tongue roll) are clamped to ≥ 0.
 import type { SignSymbol } from '../notation/types.ts';
-import { FACE_RANGE, FACE_SYMBOLS, FAP_SIDE, variantKey, type FaceSymbolRow, type ParamFrame } from '../../tables/face-symbols.ts';
+import { FACE_RANGE, type ParamFrame } from '../../tables/face-symbols.ts';
+import { FACE_SYMBOLS, FAP_SIDE, type FaceSymbolRow } from './face-variants.ts';
+import { variantKey } from './symbol-variants.ts';
 import { FAPS } from '../../tables/fap.ts';
 
 export interface ParamKeyframe {

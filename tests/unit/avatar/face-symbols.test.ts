@@ -2,7 +2,7 @@
 // posed on the avatar in Node, it moves the skin (or eyeballs) of its part of the face — measured as
 // vertex displacement, not as a non-zero FAP value.
 import { describe, expect, it } from 'vitest';
-import { FACE_SYMBOLS, type FaceSymbolRow } from '../../../tables/face-symbols.ts';
+import { FACE_SYMBOLS, type FaceSymbolRow } from '../../../src/interpret/face-variants.ts';
 import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import { parseNotation } from '../../../src/notation/index.ts';
 import { AVATARS, avatar, profileOf } from './helpers.ts';

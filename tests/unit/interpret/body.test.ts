@@ -1,7 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { bodyKeyframes } from '../../../src/interpret/body.ts';
 import type { SignSymbol } from '../../../src/notation/types.ts';
-import { BODY_BAPS, BODY_SYMBOLS, SPINE_JOINTS, variantKey } from '../../../tables/body-symbols.ts';
+import { BODY_BAPS, SPINE_JOINTS } from '../../../tables/body-symbols.ts';
+import { BODY_SYMBOLS } from '../../../src/interpret/body-variants.ts';
+import { variantKey } from '../../../src/interpret/symbol-variants.ts';
 import { BAPS } from '../../../tables/bap.ts';
 import { BASE_NAMES, baseNames, hasShared, readShared } from '../notation/shared-data.ts';
 

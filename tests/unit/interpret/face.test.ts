@@ -1,7 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { faceKeyframes, type ParamKeyframe } from '../../../src/interpret/face.ts';
 import type { SignSymbol } from '../../../src/notation/types.ts';
-import { FACE_SYMBOLS, HEAD_BAPS, variantKey } from '../../../tables/face-symbols.ts';
+import { HEAD_BAPS } from '../../../tables/face-symbols.ts';
+import { FACE_SYMBOLS } from '../../../src/interpret/face-variants.ts';
+import { variantKey } from '../../../src/interpret/symbol-variants.ts';
 import { FAPS, type FapUnit } from '../../../tables/fap.ts';
 import { BAPS } from '../../../tables/bap.ts';
 import { BASE_NAMES, baseNames, hasShared, readShared } from '../notation/shared-data.ts';

@@ -7,7 +7,7 @@ import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import { handshapeValues, isHandshapeBase } from '../../../src/interpret/handshape.ts';
 import { handOrientation } from '../../../src/interpret/orientation.ts';
 import { dot } from '../../../src/kinematics/quat.ts';
-import { FACE_SYMBOLS } from '../../../tables/face-symbols.ts';
+import { FACE_SYMBOLS } from '../../../src/interpret/face-variants.ts';
 import { interpretSign } from '../../../src/interpret/interpret.ts';
 import { landmarks } from '../../../src/interpret/space.ts';
 import { DEFAULT_SKELETON } from '../../../tables/default-skeleton.ts';
