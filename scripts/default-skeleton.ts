@@ -1,6 +1,7 @@
-// Writes tables/default-skeleton.ts from public/avatars/ada.json: the joint layout synthesis aims
+// Writes src/kinematics/default-skeleton.ts from public/avatars/ada.json: the joint layout synthesis aims
 // with when the caller gives no avatar. (Assets in public/ cannot be imported by the bundle, and the
-// pure core needs the numbers in the Worker and in Node alike.) Run after rebuilding the avatars;
+// pure core needs the numbers in the Worker and in Node alike. It is derived from an asset, typed as
+// the Skeleton it is, so it lives beside that type in src/, not in tables/.) Run after rebuilding the avatars;
 // tests/unit/keyframes/default-skeleton.test.ts fails when the two disagree.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -17,9 +18,9 @@ const text = `/**
  * sites { name, parent (joint index), position, normal (outward unit surface normal), twist (the share of
  * their joint's twist the skin under them takes, for sites on the forearm and upper arm) }.
  */
-import type { Skeleton } from '../src/kinematics/skeleton.ts';
+import type { Skeleton } from './skeleton.ts';
 
 export const DEFAULT_SKELETON: Skeleton = ${JSON.stringify(skeleton, null, 1).replace(/\n\s*/g, ' ')};
 `;
-writeFileSync(resolve(root, 'tables/default-skeleton.ts'), text);
-console.log(`tables/default-skeleton.ts: ${skeleton.joints.length} joints, ${skeleton.sites.length} sites`);
+writeFileSync(resolve(root, 'src/kinematics/default-skeleton.ts'), text);
+console.log(`src/kinematics/default-skeleton.ts: ${skeleton.joints.length} joints, ${skeleton.sites.length} sites`);

@@ -4,7 +4,7 @@
 import { synthesize } from '../src/keyframes/synthesize.ts';
 import { interpretSign } from '../src/interpret/interpret.ts';
 import { landmarks } from '../src/interpret/space.ts';
-import { DEFAULT_SKELETON } from '../tables/default-skeleton.ts';
+import { DEFAULT_SKELETON } from '../src/kinematics/default-skeleton.ts';
 import type { Sign } from '../src/notation/types.ts';
 
 export interface SynthesisTally {

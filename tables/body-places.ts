@@ -7,7 +7,7 @@
  * 1105: at the right rim, mid height = cheek; KNOW 702, THINK 205: upper right rim = forehead side
  * and temple; DEAF 2260: right rim = cheek by the ear, lower right = mouth corner) — and from the
  * face parts the head symbols draw in the circle (eyes, nose, mouth, ears, neck). Body positions are
- * measured on the bundled avatar ada (tables/default-skeleton.ts) from its landmark sites and scaled
+ * measured on the bundled avatar ada (src/kinematics/default-skeleton.ts) from its landmark sites and scaled
  * to another avatar by its face height (forehead to chin). docs/signwriting-conventions.md gives the
  * readings where the writing is ambiguous.
  *

@@ -6,7 +6,7 @@ import { interpretSign } from '../interpret/interpret.ts';
 import { landmarks } from '../interpret/space.ts';
 import { placeLetter, type SignRole } from '../interpret/fingerspelling-place.ts';
 import type { Skeleton } from '../kinematics/skeleton.ts';
-import { DEFAULT_SKELETON } from '../../tables/default-skeleton.ts';
+import { DEFAULT_SKELETON } from '../kinematics/default-skeleton.ts';
 import { assemble, partFrames, type Part, type SentenceOptions } from './sentence.ts';
 import { makeRig, signFrames, type Rig } from './sign-frames.ts';
 import { handRotation, solveArm } from './arm-ik.ts';

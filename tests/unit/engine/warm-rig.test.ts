@@ -2,7 +2,7 @@
 // skeleton, and synthesize caches its rig per skeleton object, so the handler must pass the first
 // copy it saw of an equal skeleton (src/engine/handlers.ts warm()).
 import { describe, expect, it, vi } from 'vitest';
-import { DEFAULT_SKELETON } from '../../../tables/default-skeleton.ts';
+import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
 
 const seen: unknown[] = [];
 vi.mock('../../../src/keyframes/synthesize.ts', async (original) => {

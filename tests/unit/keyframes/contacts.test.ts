@@ -14,7 +14,7 @@ import { JOINT_BAPS, jointRotation } from '../../../src/kinematics/bap-rotation.
 import { forwardKinematics, sitePosition, type Pose } from '../../../src/kinematics/skeleton.ts';
 import { IDENTITY, add, rotate, scale, sub, unit, type Quat, type Vec3 } from '../../../src/kinematics/quat.ts';
 import { armChain } from '../../../src/keyframes/arm-ik.ts';
-import { DEFAULT_SKELETON } from '../../../tables/default-skeleton.ts';
+import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
 import { BAP_COUNT } from '../../../src/mpeg4/clip.ts';
 import { hasShared, readShared } from '../notation/shared-data.ts';
 

@@ -10,7 +10,7 @@ import { dot } from '../../../src/kinematics/quat.ts';
 import { FACE_SYMBOLS } from '../../../src/interpret/face-variants.ts';
 import { interpretSign } from '../../../src/interpret/interpret.ts';
 import { landmarks } from '../../../src/interpret/space.ts';
-import { DEFAULT_SKELETON } from '../../../tables/default-skeleton.ts';
+import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
 
 const symbol = (key: string, x: number, y: number): SignSymbol => ({ key, base: parseInt(key.slice(1, 4), 16), fill: Number(key[4]), rotation: parseInt(key[5]!, 16), x, y });
 const HAND = symbol('S15a00', 490, 480);

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, it } from 'vitest';
 import { skeletonFromProfile, type AvatarProfile } from '../../../src/avatar/profile.ts';
-import { DEFAULT_SKELETON } from '../../../tables/default-skeleton.ts';
+import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
 
 it('the default skeleton is the bundled avatar ada\'s (rerun scripts/default-skeleton.ts after an avatar build)', () => {
   const profile = JSON.parse(readFileSync('public/avatars/ada.json', 'utf8')) as AvatarProfile;
