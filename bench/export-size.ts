@@ -1,6 +1,8 @@
 // Export sizes and times: the ten-sign test sentence and one sign with a face, on ada, in every file
 // format; for VRML the face keyed over only the vertices that move against every face vertex (the
-// paper's one-interpolator-per-vertex player keyed them all). Prints numbers; asserts nothing.
+// paper's one-interpolator-per-vertex player keyed them all), and the seam track (skinned seam
+// vertices keyed so bent joints keep the mesh closed) against rigid segments. Prints numbers;
+// asserts nothing.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { loadAvatar } from '../src/avatar/load.ts';
@@ -16,7 +18,9 @@ const dir = resolve(import.meta.dirname, '../public/avatars');
 const profile = JSON.parse(readFileSync(`${dir}/ada.json`, 'utf8')) as AvatarProfile;
 const data = avatarData(await loadAvatar(readFileSync(`${dir}/ada.glb`), profile));
 const mb = (n: number) => `${(n / 1e6).toFixed(2)} MB`;
-const faceKeys = (wrl: string) => [...wrl.matchAll(/DEF face_\d+ CoordinateInterpolator \{ key \[ ([^\]]*) \] keyValue \[ ([^\]]*) \]/g)].reduce((n, m) => n + m[2]!.split(',').length / m[1]!.trim().split(' ').length, 0);
+/** Vertices keyed by each face_ or seam_ CoordinateInterpolator of a VRML file. */
+const keyedVertices = (wrl: string, kind: 'face' | 'seam') => [...wrl.matchAll(new RegExp(`DEF ${kind}_\\d+ CoordinateInterpolator \\{ key \\[ ([^\\]]*) \\] keyValue \\[ ([^\\]]*) \\]`, 'g'))].map((m) => m[2]!.split(',').length / m[1]!.trim().split(' ').length);
+const sum = (list: number[]) => list.reduce((a, b) => a + b, 0);
 
 for (const [label, text] of [['one sign with a face', 'M540x540S15a00490x480S22a00500x520S30a00482x482'], ['ten-sign sentence', SENTENCE]] as const) {
   const clip = synthesize(parseNotation(text).signs);
@@ -30,6 +34,8 @@ for (const [label, text] of [['one sign with a face', 'M540x540S15a00490x480S22a
   }
   const moving = exportVrml(clip, data);
   const all = exportVrml(clip, data, { faceVertices: 'all' });
-  console.log(`  VRML face keyed over moving vertices: ${faceKeys(moving)} vertices, file ${mb(Buffer.byteLength(moving))}`);
-  console.log(`  VRML face keyed over all face vertices: ${faceKeys(all)} vertices, file ${mb(Buffer.byteLength(all))} (${(Buffer.byteLength(all) / Buffer.byteLength(moving)).toFixed(2)}×)`);
+  console.log(`  VRML face keyed over moving vertices: ${sum(keyedVertices(moving, 'face'))} vertices, file ${mb(Buffer.byteLength(moving))}`);
+  console.log(`  VRML face keyed over all face vertices: ${sum(keyedVertices(all, 'face'))} vertices, file ${mb(Buffer.byteLength(all))} (${(Buffer.byteLength(all) / Buffer.byteLength(moving)).toFixed(2)}×)`);
+  const rigid = exportVrml(clip, data, { seams: 'rigid' });
+  console.log(`  VRML seams keyed: ${sum(keyedVertices(moving, 'seam'))} seam vertices in ${keyedVertices(moving, 'seam').length} shapes, file ${mb(Buffer.byteLength(moving))}; rigid segments (seams open when joints bend): ${mb(Buffer.byteLength(rigid))} (seam track +${(((Buffer.byteLength(moving) - Buffer.byteLength(rigid)) / Buffer.byteLength(rigid)) * 100).toFixed(0)} %)`);
 }

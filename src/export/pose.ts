@@ -6,6 +6,7 @@ import { HANIM_JOINTS, type HAnimJointName } from '../../tables/hanim-joints.ts'
 import { fapJoints, fapMorphs, frameMorphWeightsInto } from '../avatar/fap-morphs.ts';
 import { driverRotation, jointDrivers, withFapRotation } from '../kinematics/joint-drivers.ts';
 import { BAP_COUNT, FAP_COUNT, type FbaClip } from '../mpeg4/clip.ts';
+import type { Skeleton } from '../kinematics/skeleton.ts';
 import type { AvatarData } from './avatar-data.ts';
 
 /** Longest clip an exporter writes, seconds (an hour: longer is a runaway input, not a sentence). */
@@ -130,4 +131,39 @@ export function exportName(glosses: readonly (string | undefined)[], extension: 
     .filter(Boolean);
   const stem = words.join('-').slice(0, 80).replace(/-+$/, '') || 'signs';
   return `${stem}.${extension}`;
+}
+
+/** Numbers per joint in jointTransformsAt: a 3×3 rotation (column-major) then a translation. */
+export const TRANSFORM_SIZE = 12;
+
+/**
+ * World transforms of every skeleton joint at frame f, composed as the H-Anim Joint nesting composes
+ * them (each Joint a Transform about its default-pose centre c: x → c + R·(x − c), the root also
+ * translated): a default-pose point x of skin that moves with joint j is at R·x + t, metres.
+ * These are also the skinning matrices of the exporters' skins (default pose = bind pose).
+ * Example: at a frame where nothing turns, every transform is the identity.
+ */
+export function jointTransformsAt(track: PoseTrack, skeleton: Skeleton, f: number, out = new Float64Array(skeleton.joints.length * TRANSFORM_SIZE)): Float64Array {
+  const n = skeleton.joints.length;
+  for (let j = 0; j < n; j++) {
+    const q = track.rotations.subarray((f * n + j) * 4, (f * n + j) * 4 + 4);
+    const [x, y, z, w] = [q[0]!, q[1]!, q[2]!, q[3]!];
+    // Local rotation matrix L (column-major) of the unit quaternion.
+    const L = [1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w), 2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w), 2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)];
+    const { center: c, parent } = skeleton.joints[j]!;
+    // Local translation c − L·c (plus the root's own translation).
+    const lt = [0, 1, 2].map((r) => c[r]! - (L[r]! * c[0] + L[3 + r]! * c[1] + L[6 + r]! * c[2]));
+    if (parent < 0 && track.translation) for (let r = 0; r < 3; r++) lt[r] = lt[r]! + track.translation[f * 3 + r]!;
+    const o = j * TRANSFORM_SIZE;
+    if (parent < 0) {
+      for (let k = 0; k < 9; k++) out[o + k] = L[k]!;
+      for (let r = 0; r < 3; r++) out[o + 9 + r] = lt[r]!;
+      continue;
+    }
+    // Parent world ∘ local: R = Rp·L, t = Rp·lt + tp (parents come before children).
+    const p = parent * TRANSFORM_SIZE;
+    for (let col = 0; col < 3; col++) for (let r = 0; r < 3; r++) out[o + col * 3 + r] = out[p + r]! * L[col * 3]! + out[p + 3 + r]! * L[col * 3 + 1]! + out[p + 6 + r]! * L[col * 3 + 2]!;
+    for (let r = 0; r < 3; r++) out[o + 9 + r] = out[p + r]! * lt[0]! + out[p + 3 + r]! * lt[1]! + out[p + 6 + r]! * lt[2]! + out[p + 9 + r]!;
+  }
+  return out;
 }

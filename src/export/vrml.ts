@@ -3,20 +3,27 @@
 // OrientationInterpolator per animated joint, the face as CoordinateInterpolators over only the
 // vertices that move, and a TouchSensor on the avatar that starts the animation (paper, section 3).
 //
-// VRML97 has no skinning, so the skinned mesh is split into rigid per-joint segments: every triangle
-// goes whole to the joint with the largest skin weight summed over its three corners. Segments keep
-// the mesh's own vertex positions, so at rest the surface is exactly the avatar's with every seam
-// closed (no triangle is dropped or duplicated); a bent joint opens its seams at most by how far the
-// straddling triangles' far corners move relative to their own joint.
+// VRML97 has no skinning, so the skinned mesh is split into per-joint segments: every triangle goes
+// whole to the joint with the largest skin weight summed over its three corners. Rigid triangles keep
+// the mesh's own vertex positions. Where a vertex's skin weights span several joints, a bent joint
+// would move its copies in neighbouring segments apart; so the triangles touching a vertex that
+// linear blend skinning moves more than SEAM_EPSILON off its segment's rigid motion are keyed
+// instead: a CoordinateInterpolator per such seam shape sets their points to the skinned positions
+// in the segment's frame (the face's "only the vertices that move", for the body), at the frames
+// linear interpolation needs (SEAM_TOLERANCE). The seams stay closed within 1 mm while the avatar
+// signs (tests/unit/export/vrml-seams.test.ts), and at rest the surface is exactly the avatar's.
 import type { FbaClip } from '../mpeg4/clip.ts';
 import { avatarData, type AvatarData, type AvatarLike, type MeshPart } from './avatar-data.ts';
 import { checkFace, facePositionsAt, movingVertices } from './face.ts';
-import { poseTrack, progressOver, type OnProgress, type PoseTrack } from './pose.ts';
+import { jointTransformsAt, poseTrack, progressOver, TRANSFORM_SIZE, type OnProgress, type PoseTrack } from './pose.ts';
 
 export interface VrmlOptions {
   /** Which face vertices the CoordinateInterpolators key: only those that move (default) or every
    * vertex of the face meshes, as the paper's player did (for size comparisons). */
   faceVertices?: 'moving' | 'all';
+  /** Seam vertices: keyed where skinning moves them off their segment (default), or left rigid with
+   * their segment so bent joints open the seams (for size comparisons). */
+  seams?: 'keyed' | 'rigid';
   /** Title for WorldInfo (the signs' glosses). */
   title?: string;
   /** Progress 0–1: frames sampled, parts split, joints and face frames written (see OnProgress). */
@@ -160,12 +167,26 @@ PROTO Site [
 }
 `;
 
-/** One rigid shape: a part's triangles (indices into the part's vertices). */
+/** One shape: some of a part's triangles (indices into the part's vertices). */
 interface Piece {
   part: MeshPart;
   triangles: number[];
-  /** Index of the face interpolator driving it, −1 for rigid pieces. */
-  face: number;
+  /** Index of the keyed coordinates (face or seam) driving it, −1 for rigid pieces. */
+  keyed: number;
+}
+
+/** A piece whose points are keyed over time: its vertices in compact order, moved by the face's morph
+ * targets (face pieces) and skinned in its joint's frame (see skinnedInSegment). */
+interface Keyed {
+  part: MeshPart;
+  vertices: number[];
+  /** The skeleton joint whose Segment holds it. */
+  joint: number;
+  /** True for a face piece: its points add the morph targets and the browser recomputes normals. */
+  face: boolean;
+  /** DEF names of its Coordinate and CoordinateInterpolator. */
+  coord: string;
+  name: string;
 }
 
 /** The joint a set of triangles moves with: the largest skin weight summed over their corners. */
@@ -180,6 +201,106 @@ function dominantJoint(part: MeshPart, triangles: Iterable<number>, jointCount: 
   let best = 0;
   for (let j = 1; j < jointCount; j++) if (scratch[j]! > scratch[best]!) best = j;
   return best;
+}
+
+/** A seam vertex is keyed in a segment when, at some frame, linear blend skinning puts it more than
+ * this far from where the segment's rigid joint would carry it, metres. A vertex left rigid in two
+ * segments is then within 2 × 0.35 mm of itself across the seam (plus the 0.1 mm grid of the
+ * points), under the 1 mm a seam may open; blends that move a vertex less (skin weights spread along
+ * a bone, joints that barely turn) add nothing to the file. */
+export const SEAM_EPSILON = 0.00035;
+
+/**
+ * Where vertex v of a part (default-pose position p, metres, morphs already added) is at the frame of
+ * `transforms` (jointTransformsAt), in joint s's default-pose frame, by linear blend skinning:
+ * p + Rsᵀ·Σₖ wₖ·(Gₖ·p − Gs·p) over its joints k ≠ s. Exactly p for skin all on s. Writes 3 numbers at
+ * out[o]; returns the length of the blend's offset from s's rigid motion (metres).
+ */
+function skinnedInSegment(part: MeshPart, v: number, p: ArrayLike<number>, transforms: Float64Array, s: number, out: Float32Array | null, o: number): number {
+  let dx = 0, dy = 0, dz = 0;
+  const S = s * TRANSFORM_SIZE;
+  for (let k = 0; k < 4; k++) {
+    const w = part.weights[v * 4 + k]!;
+    const j = part.joints[v * 4 + k]!;
+    if (w === 0 || j === s) continue;
+    // w·(Gⱼ − Gs)·p (written out: this runs per seam vertex and frame)
+    const J = j * TRANSFORM_SIZE, t = transforms, x = p[0]!, y = p[1]!, z = p[2]!;
+    dx += w * ((t[J]! - t[S]!) * x + (t[J + 3]! - t[S + 3]!) * y + (t[J + 6]! - t[S + 6]!) * z + t[J + 9]! - t[S + 9]!);
+    dy += w * ((t[J + 1]! - t[S + 1]!) * x + (t[J + 4]! - t[S + 4]!) * y + (t[J + 7]! - t[S + 7]!) * z + t[J + 10]! - t[S + 10]!);
+    dz += w * ((t[J + 2]! - t[S + 2]!) * x + (t[J + 5]! - t[S + 5]!) * y + (t[J + 8]! - t[S + 8]!) * z + t[J + 11]! - t[S + 11]!);
+  }
+  if (out) {
+    // Rsᵀ·d: the offset in the segment's frame (columns of Rs dotted with d).
+    for (let r = 0; r < 3; r++) out[o + r] = p[r]! + transforms[S + r * 3]! * dx + transforms[S + r * 3 + 1]! * dy + transforms[S + r * 3 + 2]! * dz;
+  }
+  return Math.hypot(dx, dy, dz);
+}
+
+/** How far the seam points may stray from their skinned place between the keys the file keeps,
+ * metres: linear interpolation of the kept keys reproduces every frame within it (with
+ * SEAM_EPSILON and the 0.1 mm grid still under the 1 mm a seam may open). */
+export const SEAM_TOLERANCE = 0.0003;
+
+/** Longest run of frames between two kept seam keys (bounds the work per frame: 64 frames, 2.6 s at 25 fps). */
+const MAX_KEY_SPAN = 64;
+
+/**
+ * Keeps only the frames of a point track that linear interpolation needs: fed frame by frame
+ * (add(f, points), then end()), it calls keep(f, points) for the first frame, for each frame where a
+ * straight line from the last kept frame would miss some intermediate frame's point by more than
+ * `tolerance` (metres), at least every MAX_KEY_SPAN frames, and for the last frame. Holds only the
+ * frames since the last kept one. Example: points moving at constant speed keep the first and last
+ * frame (and every 64th); a held run keeps its ends.
+ */
+export function linearKeys(size: number, tolerance: number, keep: (f: number, points: Float32Array) => void) {
+  let run: { f: number; p: Float32Array }[] = [];
+  const fits = (): boolean => {
+    const a = run[0]!, b = run.at(-1)!;
+    for (let i = 1; i < run.length - 1; i++) {
+      const u = (run[i]!.f - a.f) / (b.f - a.f);
+      const p = run[i]!.p;
+      for (let k = 0; k < size; k += 3) {
+        const dx = a.p[k]! + (b.p[k]! - a.p[k]!) * u - p[k]!;
+        const dy = a.p[k + 1]! + (b.p[k + 1]! - a.p[k + 1]!) * u - p[k + 1]!;
+        const dz = a.p[k + 2]! + (b.p[k + 2]! - a.p[k + 2]!) * u - p[k + 2]!;
+        if (dx * dx + dy * dy + dz * dz > tolerance * tolerance) return false;
+      }
+    }
+    return true;
+  };
+  return {
+    add(f: number, p: Float32Array) {
+      if (!run.length) keep(f, p);
+      run.push({ f, p });
+      if (run.length > 2 && !fits()) {
+        // The frame before this one ends the line: keep it and start the next line there.
+        const last = run[run.length - 2]!;
+        keep(last.f, last.p);
+        run = run.slice(-2);
+      }
+      if (run.length > MAX_KEY_SPAN) {
+        keep(f, p);
+        run = [run.at(-1)!];
+      }
+    },
+    end() {
+      const last = run.at(-1);
+      if (last && run.length > 1) keep(last.f, last.p);
+      run = [];
+    },
+  };
+}
+
+/** Positions of a keyed piece's vertices at a frame (3 per vertex, in its joint's frame). */
+function keyedPositionsAt(piece: Keyed, track: PoseTrack, f: number, transforms: Float64Array, out: Float32Array<ArrayBuffer>): Float32Array {
+  if (piece.face) facePositionsAt(piece.part, track, piece.vertices, f, out);
+  const source = piece.face ? out : null;
+  for (let i = 0; i < piece.vertices.length; i++) {
+    const v = piece.vertices[i]!;
+    const p = source ? source.subarray(i * 3, i * 3 + 3) : piece.part.positions.subarray(v * 3, v * 3 + 3);
+    skinnedInSegment(piece.part, v, p, transforms, piece.joint, out, i * 3);
+  }
+  return out;
 }
 
 /** The exported vertex list of a piece: used vertices in first-use order, old → new index. */
@@ -207,17 +328,18 @@ function points(values: ArrayLike<number>, vertices: readonly number[], digits: 
   return out.join(', ');
 }
 
-/** A piece as a Shape; a face piece's points are given (its vertices at the first frame, in compact order). */
-function shape(piece: Piece, coordDef: string | null, facePoints: Float32Array | null): string {
+/** A piece as a Shape; a keyed piece's points are given (its vertices at the first frame, in compact order). */
+function shape(piece: Piece, coordDef: string | null, keyedPoints: Float32Array | null): string {
   const { part, triangles } = piece;
   const { vertices, index } = compact(part, triangles);
   const faces = triangles.map((t) => `${index.get(part.indices[t * 3]!)} ${index.get(part.indices[t * 3 + 1]!)} ${index.get(part.indices[t * 3 + 2]!)} -1`).join(' ');
   const [r, g, b] = part.color.map(srgb) as [number, number, number];
   const transparency = part.opacity < 1 ? ` transparency ${num(1 - part.opacity, DIR)}` : '';
-  const point = facePoints ? points(facePoints, vertices.map((_, i) => i), POS) : points(part.positions, vertices, POS);
+  const point = keyedPoints ? points(keyedPoints, vertices.map((_, i) => i), POS) : points(part.positions, vertices, POS);
   const coord = `coord ${coordDef ? `DEF ${coordDef} ` : ''}Coordinate { point [ ${point} ] }`;
-  // A face piece's normals would stay those of the neutral face; let the browser recompute them.
-  const normal = part.normals && piece.face < 0 ? ` normal Normal { vector [ ${points(part.normals, vertices, DIR)} ] }` : '';
+  // A keyed piece's normals would stay those of the default pose (a bent seam's would turn with the
+  // segment, not with the skin): let the browser recompute them from the moving points.
+  const normal = part.normals && piece.keyed < 0 ? ` normal Normal { vector [ ${points(part.normals, vertices, DIR)} ] }` : '';
   // Vertex colours (skin tones, eyes) replace the material's diffuse colour, as VRML97 specifies.
   const color = part.colors ? ` color Color { color [ ${points(part.colors.map(srgb), vertices, DIR)} ] }` : '';
   return `Shape { appearance Appearance { material Material { diffuseColor ${num(r, DIR)} ${num(g, DIR)} ${num(b, DIR)}${transparency} } } geometry IndexedFaceSet { solid FALSE creaseAngle 1.2 ${coord}${normal}${color} coordIndex [ ${faces} ] } }`;
@@ -258,43 +380,80 @@ const def = (name: string) => `hanim_${name.replace(/[^A-Za-z0-9_]/g, '_')}`;
  */
 export function exportVrml(clip: FbaClip, avatar: AvatarLike, options: VrmlOptions = {}): string {
   const data: AvatarData = avatarData(avatar);
-  // Units of work: the track's frames, the parts split, the joints' interpolators, the face's frames.
+  // Units of work: the track's frames, the seams' frames, the parts split, the joints'
+  // interpolators, the keyed pieces' frames.
   const F = clip?.frameCount ?? 0;
   const J = data.skeleton.joints.length;
-  const tick = progressOver(options.onProgress, 2 * F + data.parts.length + J);
+  const tick = progressOver(options.onProgress, 3 * F + data.parts.length + J);
   const track = poseTrack(clip, data, tick);
   checkFace(clip, data, track);
   const { skeleton } = data;
   const mode = options.faceVertices ?? 'moving';
+  const transforms = new Float64Array(J * TRANSFORM_SIZE);
 
-  // Split every part into per-joint pieces; face vertices into their own pieces.
-  const pieces: Piece[][] = skeleton.joints.map(() => []);
-  const faces: { part: MeshPart; vertices: number[]; coord: string }[] = [];
+  // Every triangle goes whole to its dominant joint; the face's moving triangles to their own pieces.
   const scratch = new Float64Array(J);
-  let done = F;
-  for (const part of data.parts) {
+  const split = data.parts.map((part) => {
     const moving = track.faceMoves ? movingVertices(part, track) : null;
     const faceTriangles: number[] = [];
-    const byJoint = new Map<number, number[]>();
     const triangleCount = part.indices.length / 3;
+    const jointOf = new Int32Array(triangleCount).fill(-1);
     for (let t = 0; t < triangleCount; t++) {
-      if (moving && (mode === 'all' ? moving.any : [0, 1, 2].some((c) => moving.moves[part.indices[t * 3 + c]!]))) {
-        faceTriangles.push(t);
-        continue;
+      if (moving && (mode === 'all' ? moving.any : [0, 1, 2].some((c) => moving.moves[part.indices[t * 3 + c]!]))) faceTriangles.push(t);
+      else jointOf[t] = dominantJoint(part, [t], J, scratch);
+    }
+    // Seam candidates: (vertex, joint) corners of rigid triangles whose vertex has skin on another
+    // joint, as v · J + joint; `moves` is set when the candidate is keyed.
+    const candidates = new Map<number, number>();
+    for (let t = 0; t < triangleCount; t++) {
+      const s = jointOf[t]!;
+      if (s < 0 || options.seams === 'rigid') continue;
+      for (let c = 0; c < 3; c++) {
+        const v = part.indices[t * 3 + c]!;
+        for (let k = 0; k < 4; k++) if (part.weights[v * 4 + k]! > 0 && part.joints[v * 4 + k] !== s && !candidates.has(v * J + s)) candidates.set(v * J + s, candidates.size);
       }
-      const j = dominantJoint(part, [t], J, scratch);
-      let list = byJoint.get(j);
-      if (!list) byJoint.set(j, (list = []));
+    }
+    return { part, faceTriangles, jointOf, candidates, moves: new Uint8Array(candidates.size), pairs: Int32Array.from(candidates.keys()) };
+  });
+  // A candidate is keyed when the blend moves it off its segment's rigid motion at some frame.
+  let done = F;
+  for (let f = 0; f < F; f++) {
+    jointTransformsAt(track, skeleton, f, transforms);
+    for (const { part, moves, pairs } of split) {
+      for (let i = 0; i < pairs.length; i++) {
+        if (moves[i]) continue;
+        const v = Math.floor(pairs[i]! / J);
+        const p = part.positions.subarray(v * 3, v * 3 + 3);
+        if (skinnedInSegment(part, v, p, transforms, pairs[i]! - v * J, null, 0) > SEAM_EPSILON) moves[i] = 1;
+      }
+    }
+    tick(++done);
+  }
+
+  // Per joint, its pieces: rigid triangles as they are, seam and face triangles keyed.
+  const pieces: Piece[][] = skeleton.joints.map(() => []);
+  const keyed: Keyed[] = [];
+  const addKeyed = (part: MeshPart, triangles: number[], joint: number, face: boolean) => {
+    const k = keyed.length;
+    const n = keyed.filter((x) => x.face === face).length;
+    const kind = face ? 'face' : 'seam';
+    keyed.push({ part, vertices: compact(part, triangles).vertices, joint, face, coord: `${kind}_coord_${n}`, name: `${kind}_${n}` });
+    pieces[joint]!.push({ part, triangles, keyed: k });
+  };
+  for (const { part, faceTriangles, jointOf, candidates, moves: keyedCandidate } of split) {
+    const rigid = new Map<number, number[]>();
+    const seam = new Map<number, number[]>();
+    jointOf.forEach((s, t) => {
+      if (s < 0) return;
+      const moves = [0, 1, 2].some((c) => keyedCandidate[candidates.get(part.indices[t * 3 + c]! * J + s) ?? -1] === 1);
+      const byJoint = moves ? seam : rigid;
+      let list = byJoint.get(s);
+      if (!list) byJoint.set(s, (list = []));
       list.push(t);
-    }
-    for (const [j, triangles] of byJoint) pieces[j]!.push({ part, triangles, face: -1 });
-    if (faceTriangles.length) {
-      const j = dominantJoint(part, faceTriangles, J, scratch);
-      const piece: Piece = { part, triangles: faceTriangles, face: faces.length };
-      const { vertices } = compact(part, faceTriangles);
-      faces.push({ part, vertices, coord: `face_coord_${faces.length}` });
-      pieces[j]!.push(piece);
-    }
+    });
+    for (const [j, triangles] of rigid) pieces[j]!.push({ part, triangles, keyed: -1 });
+    for (const [j, triangles] of seam) addKeyed(part, triangles, j, false);
+    if (faceTriangles.length) addKeyed(part, faceTriangles, dominantJoint(part, faceTriangles, J, scratch), true);
     tick(++done);
   }
 
@@ -308,6 +467,7 @@ export function exportVrml(clip: FbaClip, avatar: AvatarLike, options: VrmlOptio
   const segmentDefs: string[] = [];
   const jointDef = (i: number) => def(skeleton.joints[i]!.name);
   const first = (i: number) => track.rotations.subarray(i * 4, i * 4 + 4);
+  const firstTransforms = jointTransformsAt(track, skeleton, 0);
   const out: string[] = [];
   const writeJoint = (i: number, indent: string) => {
     const joint = skeleton.joints[i]!;
@@ -322,8 +482,8 @@ export function exportVrml(clip: FbaClip, avatar: AvatarLike, options: VrmlOptio
       segmentDefs.push(def(segment));
       out.push(`${indent}    DEF ${def(segment)} Segment {\n${indent}      name "${segment}"\n${indent}      children [\n`);
       for (const piece of list) {
-        const face = piece.face >= 0 ? faces[piece.face]! : null;
-        out.push(`${indent}        ${shape(piece, face?.coord ?? null, face ? facePositionsAt(face.part, track, face.vertices, 0) : null)}\n`);
+        const k = piece.keyed >= 0 ? keyed[piece.keyed]! : null;
+        out.push(`${indent}        ${shape(piece, k?.coord ?? null, k ? keyedPositionsAt(k, track, 0, firstTransforms, new Float32Array(k.vertices.length * 3)) : null)}\n`);
       }
       out.push(`${indent}      ]\n${indent}    }\n`);
     }
@@ -377,18 +537,31 @@ export function exportVrml(clip: FbaClip, avatar: AvatarLike, options: VrmlOptio
     out.push(`DEF move_HumanoidRoot PositionInterpolator { key [ ${kept.key.join(' ')} ] keyValue [ ${kept.values.join(', ')} ] }\n`);
     routes.push('ROUTE hanim_clock.fraction_changed TO move_HumanoidRoot.set_fraction', `ROUTE move_HumanoidRoot.value_changed TO ${jointDef(root)}.set_translation`);
   }
-  faces.forEach((face, k) => {
-    const local = face.vertices.map((_, i) => i);
-    const scratchPoints = new Float32Array(face.vertices.length * 3);
-    const frames = new Array<string>(track.frameCount);
-    for (let f = 0; f < track.frameCount; f++) {
-      frames[f] = points(facePositionsAt(face.part, track, face.vertices, f, scratchPoints), local, POS);
-      tick(done + (k * F + f + 1) / faces.length);
-    }
-    const name = `face_${k}`;
-    const kept = withoutHeldKeys(key, frames);
-    out.push(`DEF ${name} CoordinateInterpolator { key [ ${kept.key.join(' ')} ] keyValue [ ${kept.values.join(',\n  ')} ] }\n`);
-    routes.push(`ROUTE hanim_clock.fraction_changed TO ${name}.set_fraction`, `ROUTE ${name}.value_changed TO ${face.coord}.set_point`);
+  // The keyed pieces' points, frame by frame (one skeleton pose per frame for all of them): the
+  // face's at every frame (held runs dropped), the seams' at the frames linear interpolation needs.
+  const local = keyed.map((k) => k.vertices.map((_, n) => n));
+  const frames = keyed.map(() => ({ key: [] as string[], values: [] as string[] }));
+  const seamKeys = keyed.map((k, i) => (k.face ? null : linearKeys(k.vertices.length * 3, SEAM_TOLERANCE, (f, p) => {
+    frames[i]!.key.push(key[f]!);
+    frames[i]!.values.push(points(p, local[i]!, POS));
+  })));
+  for (let f = 0; f < track.frameCount; f++) {
+    jointTransformsAt(track, skeleton, f, transforms);
+    keyed.forEach((k, i) => {
+      const p = keyedPositionsAt(k, track, f, transforms, new Float32Array(k.vertices.length * 3));
+      if (seamKeys[i]) seamKeys[i]!.add(f, p);
+      else {
+        frames[i]!.key.push(key[f]!);
+        frames[i]!.values.push(points(p, local[i]!, POS));
+      }
+    });
+    tick(++done);
+  }
+  keyed.forEach((k, i) => {
+    seamKeys[i]?.end();
+    const kept = k.face ? withoutHeldKeys(frames[i]!.key, frames[i]!.values) : frames[i]!;
+    out.push(`DEF ${k.name} CoordinateInterpolator { key [ ${kept.key.join(' ')} ] keyValue [ ${kept.values.join(',\n  ')} ] }\n`);
+    routes.push(`ROUTE hanim_clock.fraction_changed TO ${k.name}.set_fraction`, `ROUTE ${k.name}.value_changed TO ${k.coord}.set_point`);
   });
   out.push(`${routes.join('\n')}\n`);
   tick(Infinity);

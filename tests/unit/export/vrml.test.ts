@@ -1,6 +1,6 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { exportVrml, withoutHeldKeys } from '../../../src/export/vrml.ts';
+import { exportVrml, linearKeys, withoutHeldKeys } from '../../../src/export/vrml.ts';
 import { ExportError } from '../../../src/export/pose.ts';
 import { avatarData } from '../../../src/export/avatar-data.ts';
 import { JOINT_BAPS, jointRotation } from '../../../src/kinematics/bap-rotation.ts';
@@ -84,6 +84,24 @@ describe('exportVrml on a hand-made avatar', () => {
     [0, 0, 0, 45, 45].forEach((d, f) => (clip.bap[f * 186 + 31] = deg(d)));
     const rot = interpolator(exportVrml(clip, tinyAvatar()), 'rot_l_shoulder')!;
     expect(rot.key).toEqual([0, 0.5, 0.75, 1]);
+  });
+
+  it('keeps the seam keys linear interpolation needs: the ends of a straight run, the corner of a bend, every 64th frame', () => {
+    const kept = (track: number[][], tolerance: number) => {
+      const out: number[] = [];
+      const keys = linearKeys(3, tolerance, (f) => out.push(f));
+      track.forEach((p, f) => keys.add(f, Float32Array.from(p)));
+      keys.end();
+      return out;
+    };
+    // A point moving 1 mm per frame along x for 10 frames, then along y.
+    const bend = Array.from({ length: 20 }, (_, f) => (f < 10 ? [f * 0.001, 0, 0] : [0.009, (f - 9) * 0.001, 0]));
+    expect(kept(bend.slice(0, 10), 1e-4)).toEqual([0, 9]);
+    expect(kept(bend, 1e-4)).toEqual([0, 9, 19]);
+    // A loose tolerance (1 cm) cuts the corner: the straight line 0 → 19 misses frame 9 by 6.7 mm.
+    expect(kept(bend, 0.01)).toEqual([0, 19]);
+    expect(kept(Array.from({ length: 200 }, () => [0, 0, 0]), 1e-4)).toEqual([0, 64, 128, 192, 199]);
+    expect(kept([[1, 2, 3]], 1e-4)).toEqual([0]);
   });
 
   it('refuses bad input with a message: empty clip, longer than an hour, a face on an avatar without one', () => {
