@@ -5,7 +5,7 @@ import { BAPS } from '../../tables/bap.ts';
 import { BAP_COUNT, FAP_COUNT } from '../mpeg4/clip.ts';
 import { JOINT_BAPS, jointRotation, writeJointRotation } from '../kinematics/bap-rotation.ts';
 import { IDENTITY, add, axisAngle, conjugate, dot, mul, rotate, scale, sub, unit, type Quat, type Vec3 } from '../kinematics/quat.ts';
-import { forwardKinematics, siteFrame, sitePosition, type Skeleton, type SkeletonSite } from '../kinematics/skeleton.ts';
+import { ancestry, forwardKinematics, siteFrame, sitePosition, type Skeleton, type SkeletonSite } from '../kinematics/skeleton.ts';
 import { handshapeBapIds } from '../interpret/handshape.ts';
 import { fittedHandshape } from './hand-closure.ts';
 import type { ContactPlan, HandPlan, HandSide, MovementPlan, SignPlan } from '../interpret/plan.ts';
@@ -115,6 +115,14 @@ interface HandTrack {
   /** Where in a place's area the hand touches, from its centre, metres. */
   slide?: Vec3;
   target?: string;
+  /** The joints a frame reads from the body's pose for this hand (forwardKinematics' `only`): the
+   * shoulder and its parent for the arm, the touched place's joint; all (undefined) when it
+   * touches the other hand, whose surfaces are read. */
+  poseJoints?: number[];
+  /** Where its movements end, relative to their start (constant over the sign). */
+  endOffset: Vec3;
+  /** The other hand touches this one: its posed surfaces are read after its arm is solved. */
+  touched: boolean;
 }
 
 /** Depths tried for a hand that touches nothing, nearest the notation's place first. */
@@ -143,25 +151,32 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
   for (const side of ['r', 'l'] as const) {
     const hand = plan.hands[side];
     if (!hand) continue;
-    tracks.push({ plan: hand, movements: plan.movements.filter((m) => m.hands.includes(side)), contact: plan.contacts.find((c) => c.hand === side) });
+    const movements = plan.movements.filter((m) => m.hands.includes(side));
+    const contact = plan.contacts.find((c) => c.hand === side);
+    const place = contact?.target.kind === 'place' ? rig.places.get(contact.target.place) : undefined;
+    const poseJoints = contact?.target.kind === 'hand' || (contact && !place) ? undefined : ancestry(rig.skeleton, [rig.chains[side].shoulder, ...(place ? [place.parent] : [])]);
+    let endOffset: Vec3 = [0, 0, 0];
+    for (const m of movements) endOffset = add(endOffset, samplePath(m, 1).offset);
+    tracks.push({ plan: hand, movements, contact, poseJoints, endOffset, touched: false });
   }
+  for (const t of tracks) t.touched = tracks.some((o) => o.contact?.target.kind === 'hand' && o.contact.target.side === t.plan.side);
   // A hand that is only touched holds still and is placed first; the touching hand reaches for it.
   tracks.sort((a, b) => Number(Boolean(a.contact?.target.kind === 'hand')) - Number(Boolean(b.contact?.target.kind === 'hand')));
 
   const local: Readonly<Quat>[] = rig.skeleton.joints.map(() => IDENTITY);
   let contactMiss = Number.NaN;
-  const row = new Int32Array(BAP_COUNT);
   for (let f = 0; f < n; f++) {
     const offset = f * BAP_COUNT;
     // Trunk, head and fingers first, from the BAP row so far; arms are solved on top.
     for (const d of rig.driven) local[d.index] = jointRotation(bap, offset, d.baps);
     const handAt: Partial<Record<HandSide, ReturnType<typeof forwardKinematics>>> = {};
-    for (const track of tracks) {
+    for (let order = 0; order < tracks.length; order++) {
+      const track = tracks[order]!;
       const side = track.plan.side;
-      const progress = handProgress(plan, timing, track, f, tracks.indexOf(track));
+      const progress = handProgress(plan, timing, track, f, order);
       writeFingers(rig.skeleton, track, progress, bap, offset, side);
       for (const d of rig.fingers[side]) local[d.index] = jointRotation(bap, offset, d.baps);
-      const pose = forwardKinematics(rig.skeleton, local);
+      const pose = forwardKinematics(rig.skeleton, local, track.poseJoints);
       const chain = rig.chains[side];
       const { finger, palm, at } = handGoal(track, progress);
       const turn = progress.turn;
@@ -258,13 +273,11 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
           track.why = Math.hypot(...sub(target, pose.position[chain.shoulder]!)) > reach * 0.97 ? 'out of reach' : 'joint limit: the hand cannot turn that part to the place';
         }
       }
-      if (!tracks.some((t) => t.contact?.target.kind === 'hand' && t.contact.target.side === side)) continue;
+      if (!track.touched) continue;
       handAt[side] = forwardKinematics(rig.skeleton, local);
     }
     // Arms into the BAP row.
-    row.set(bap.subarray(offset, offset + BAP_COUNT));
-    for (const track of tracks) for (const d of rig.arms[track.plan.side]) writeJointRotation(local[d.index]!, d.baps, row, 0);
-    bap.set(row, offset);
+    for (const track of tracks) for (const d of rig.arms[track.plan.side]) writeJointRotation(local[d.index]!, d.baps, bap, offset);
   }
   const contacts: ContactReport[] = [];
   for (const t of tracks) {
@@ -313,11 +326,10 @@ function handProgress(plan: SignPlan, timing: ReturnType<typeof signTiming>, tra
   }
   t = EASE[plan.easing](t);
   let offset: Vec3 = [0, 0, 0];
-  let endOffset: Vec3 = [0, 0, 0];
+  const endOffset = track.endOffset;
   let turn = 0;
   let fingers = 0;
   for (const m of track.movements) {
-    endOffset = add(endOffset, samplePath(m, 1).offset);
     // Alternating hands: the second runs half a repetition behind.
     const shift = plan.alternation === 'alternating' && order === 1 ? 0.5 / Math.max(1, m.row.count) : 0;
     const s = samplePath(m, plan.alternation === 'alternating' ? (t + shift) % 1.000001 : t);

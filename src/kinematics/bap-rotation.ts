@@ -43,12 +43,15 @@ const STEP = BAP_UNITS.angle.step;
  */
 export function jointRotation(row: ArrayLike<number>, offset: number, baps: JointBaps): Readonly<Quat> {
   let q: Readonly<Quat> = IDENTITY; // shared and never written: most joints are at rest in most frames
-  for (const axis of BAP_COMPOSITION.order) {
-    const column = baps.column[axis];
-    if (column < 0) continue;
-    const value = row[offset + column] ?? 0;
-    if (value !== 0) q = mul(axisAngle(AXES[axis], baps.sign[axis] * value * STEP), q);
-  }
+  // BAP_COMPOSITION.order (y, z, x; checked above) written out: synthesis calls this for every
+  // joint of every frame, and a loop over axis names looks each column up by a string key.
+  const { column, sign } = baps;
+  const y = column.y < 0 ? 0 : (row[offset + column.y] ?? 0);
+  if (y !== 0) q = mul(axisAngle(AXES.y, sign.y * y * STEP), q);
+  const z = column.z < 0 ? 0 : (row[offset + column.z] ?? 0);
+  if (z !== 0) q = mul(axisAngle(AXES.z, sign.z * z * STEP), q);
+  const x = column.x < 0 ? 0 : (row[offset + column.x] ?? 0);
+  if (x !== 0) q = mul(axisAngle(AXES.x, sign.x * x * STEP), q);
   return q;
 }
 

@@ -61,11 +61,14 @@ export function jointIndex(skeleton: Skeleton, name: HAnimJointName): number {
  * Forward kinematics: H-Anim joint rotations are about axes aligned with the humanoid frame in the
  * default pose, so world rotation = parent world rotation · local rotation.
  */
-export function forwardKinematics(skeleton: Skeleton, local: readonly (Readonly<Quat> | undefined)[]): Pose {
+export function forwardKinematics(skeleton: Skeleton, local: readonly (Readonly<Quat> | undefined)[], only?: readonly number[]): Pose {
   const n = skeleton.joints.length;
   const rotation: Quat[] = new Array(n);
   const position: Vec3[] = new Array(n);
-  for (let i = 0; i < n; i++) {
+  // `only` (from ancestry()): just those joints, the rest left unset, for a caller that reads a few.
+  const count = only ? only.length : n;
+  for (let k = 0; k < count; k++) {
+    const i = only ? only[k]! : k;
     const joint = skeleton.joints[i]!;
     const q = local[i] ?? IDENTITY;
     if (joint.parent < 0) {
@@ -79,6 +82,15 @@ export function forwardKinematics(skeleton: Skeleton, local: readonly (Readonly<
     position[i] = add(position[joint.parent]!, rotate(parentRotation, sub(joint.center, parent.center)));
   }
   return { rotation, position };
+}
+
+/** The given joints and all their ancestors, parents first: what forwardKinematics(…, only) needs
+ * to place them. Example: ancestry(skeleton, [r_shoulder]) → [HumanoidRoot, vl5, …, r_shoulder] */
+export function ancestry(skeleton: Skeleton, joints: readonly number[]): number[] {
+  const all = new Set<number>();
+  for (const j of joints) for (let i = j; i >= 0 && !all.has(i); i = skeleton.joints[i]!.parent) all.add(i);
+  // Parents come before children in `joints`, so index order is parent-first.
+  return [...all].sort((a, b) => a - b);
 }
 
 /** Twist angle of q about unit axis a (swing–twist, q = swing · twist), in (−π, π]. */
