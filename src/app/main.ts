@@ -5,21 +5,20 @@ import { createEngine, EngineRestarted } from '../engine/client.ts';
 import { formatFsw, moreDiagnostic, type Diagnostic, type Sign } from '../notation/index.ts';
 import type { FbaClip } from '../mpeg4/clip.ts';
 import type { Avatar } from '../avatar/binding.ts';
-import type { AvatarProfile } from '../avatar/profile.ts';
 import type { Segment } from '../dictionary/lookup.ts';
 import { Playback, type PlaybackDetail } from '../player/playback.ts';
 import type { CameraPreset, Stage } from '../player/stage.ts';
 import { loadSignWritingFonts } from './fonts.ts';
-import { signPicture } from './sign-picture.ts';
-import { chosenSigns, renderTerms, type Choice } from './words.ts';
-import { languageName, setupDictionaries, type DictionariesPanel } from './dictionaries.ts';
-import { animationExports, download, recordVideo, toFsw, toPng, toSvg, toSwml, type AnimationFormat } from './export.ts';
-import { avatarData, type AvatarData } from '../export/avatar-data.ts';
-import { checkClip, exportName } from '../export/pose.ts';
-import { FILE_FORMATS } from '../export/formats.ts';
-import { driven, drawPlayhead, drawPlot } from './plots.ts';
+import type { Choice } from './words.ts';
+import type { DictionariesPanel } from './dictionaries.ts';
+import type { AnimationFormat } from './export.ts';
+import type { AvatarData } from '../export/avatar-data.ts';
 import { renderInChunks } from './chunks.ts';
 import { setupMouthing } from './mouthing.ts';
+import { avatarDrawn, firstView, noAvatar } from './first-view.ts';
+import { avatarFiles } from './avatar-files.ts';
+import { FrameStats } from './frame-stats.ts';
+import { later } from './later.ts';
 
 const KEY = 'signwriting-avatar:';
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -60,7 +59,8 @@ const engine = createEngine(undefined, {
   },
 });
 const errorText = (error: unknown) => (error instanceof Error ? error.message : String(error));
-const fonts = loadSignWritingFonts();
+/** The SignWriting fonts and the sign-picture maker, fetched once the avatar is drawn. */
+const writing = firstView.then(() => Promise.all([loadSignWritingFonts(), later.pictures()])).then(([, pictures]) => pictures);
 const params = new URLSearchParams(location.search);
 
 const store = {
@@ -110,7 +110,11 @@ let avatarReady: Promise<Avatar | null> = Promise.resolve(null);
 let dictionaries: DictionariesPanel | undefined;
 let shownSign = -1;
 /** Measured here so tests and benches can tell drawing cost from the rest (ms). */
-const stats = { longestDraw: 0 };
+const stats = { longestDraw: 0, frames: new FrameStats() };
+/** The curves' code, once the first clip asked for it. */
+let plots: Awaited<ReturnType<typeof later.plots>> | undefined;
+/** The word choices' code, once the dictionaries are there. */
+let wordsPart: Awaited<ReturnType<typeof later.words>> | undefined;
 
 const playback = new Playback(document, (frame) => {
   if (clip && avatar) {
@@ -124,11 +128,12 @@ const playback = new Playback(document, (frame) => {
   timeline.setAttribute('aria-valuetext', `frame ${frame + 1} of ${count}${gloss ? `, sign ${sign + 1}: ${gloss}` : ''}`);
   timeLabel.textContent = `${((frame / (clip?.frameRate ?? 25)) as number).toFixed(2)} s · frame ${frame + 1}/${count}`;
   if (sign !== shownSign) highlight(sign);
-  drawPlayhead(plotCanvas, plotBase, count, frame);
+  plots?.drawPlayhead(plotCanvas, plotBase, count, frame);
 });
 
-// ---- initial input: a link wins over what was stored -------------------------------------------
-{
+// ---- input from a link (#text=… or #fsw=…): at start it wins over what was stored --------------
+/** Takes the words or the notation the page's link carries; false when it carries neither. */
+function followLink(): boolean {
   const hash = new URLSearchParams(location.hash.slice(1));
   const words = hash.get('text');
   const fswText = hash.get('fsw');
@@ -138,13 +143,14 @@ const playback = new Playback(document, (frame) => {
   } else if (fswText !== null) {
     source = 'notation';
     notation.value = fswText;
-    wordsInput.value = store.get('words') ?? '';
-  } else {
-    source = (store.get('source') as Source | null) ?? 'words';
-    wordsInput.value = store.get('words') ?? (source === 'words' ? 'hello my name' : '');
-    notation.value = store.get('notation') ?? 'M518x529S14c20481x471S27106503x489';
-  }
+  } else return false;
+  return true;
 }
+if (!followLink()) {
+  source = (store.get('source') as Source | null) ?? 'words';
+  wordsInput.value = store.get('words') ?? (source === 'words' ? 'hello my name' : '');
+  notation.value = store.get('notation') ?? 'M518x529S14c20481x471S27106503x489';
+} else if ((source as Source) === 'notation') wordsInput.value = store.get('words') ?? ''; // followLink set it
 
 // ---- words → choices → notation ----------------------------------------------------------------
 let termsGeneration = 0;
@@ -157,16 +163,18 @@ async function updateWords(fromUser: boolean) {
     persist();
   }
   segments = dictionaries ? dictionaries.lexicon.segment(wordsInput.value, { language }) : [];
-  await fonts;
+  const [words] = await Promise.all([later.words(), writing]);
+  wordsPart = words;
   if (mine !== termsGeneration) return;
-  const done = renderTerms(termsList, segments, choices, () => applyChoices(), () => mine === termsGeneration);
+  const done = words.renderTerms(termsList, segments, choices, () => applyChoices(), () => mine === termsGeneration);
   if (source === 'words') applyChoices();
   await done;
 }
 
 function applyChoices() {
   source = 'words';
-  const chosen = chosenSigns(segments, choices, languageSelect.value || 'ase', { seconds: letterHold() });
+  if (!wordsPart) return; // the words are read once their code is there (updateWords)
+  const chosen = wordsPart.chosenSigns(segments, choices, languageSelect.value || 'ase', { seconds: letterHold() });
   const text = chosen.map((c) => c.fsw).join(' ');
   wordGlosses = { text, glosses: chosen.map((c) => c.gloss), holds: chosen.map((c) => c.holdFrames), roles: chosen.map((c) => c.role) };
   notation.value = text;
@@ -187,6 +195,16 @@ function persist() {
 const NOT_KEPT = 'This text is too large for this browser to keep: it is lost on reload unless you save it (Save as FSW or SWML).';
 
 let wordsTimer: ReturnType<typeof setTimeout> | undefined;
+// Only typing waits (200 ms for words, 150 ms for notation, below): a link followed on this page, or
+// a script setting location.hash, is signed at once.
+window.addEventListener('hashchange', () => {
+  if (!followLink()) return;
+  clearTimeout(wordsTimer);
+  clearTimeout(notationTimer);
+  if (source === 'words') return void updateWords(true);
+  persist();
+  void read();
+});
 wordsInput.addEventListener('input', () => {
   source = 'words';
   persist();
@@ -227,6 +245,7 @@ let generation = 0;
 async function read() {
   const text = notation.value;
   const mine = ++generation;
+  document.body.dataset.reading = String(mine); // when a change is taken up (tests tell debounced from not)
   let parsed: Awaited<ReturnType<typeof engine.run<'parse'>>>;
   try {
     parsed = await engine.run('parse', text);
@@ -235,17 +254,20 @@ async function read() {
     if (mine === generation && !(error instanceof EngineRestarted)) status.textContent = `The text could not be read: ${errorText(error)}. It is kept; edit it to try again.`;
     return;
   }
-  await fonts;
   if (mine !== generation) return; // a newer edit has been read already
   signs = parsed.signs;
   if (text === wordGlosses.text) signs.forEach((s, i) => (s.gloss ??= wordGlosses.glosses[i]));
-  const drawn = renderSigns(signs, () => mine === generation);
+  // The avatar starts on the signs at once; their pictures wait for the SignWriting fonts.
+  const synthesized = synthesize(mine);
+  const { signPicture } = await writing;
+  if (mine !== generation) return;
+  const drawn = renderSigns(signs, signPicture, () => mine === generation);
   renderDiagnostics(parsed.diagnostics);
   const problems = parsed.diagnostics.reduce((n, d) => n + (d.severity === 'error' ? (d.more ?? 1) : 0), 0);
   status.textContent = `${signs.length} sign${signs.length === 1 ? '' : 's'} read` + (problems ? `, ${problems} problem${problems === 1 ? '' : 's'}` : '') + (notKept ? `. ${NOT_KEPT}` : '');
   document.body.dataset.parsed = String(mine);
   document.dispatchEvent(new CustomEvent('parsed', { detail: { signs: signs.length, diagnostics: parsed.diagnostics.length } }));
-  await synthesize(mine);
+  await synthesized;
   await drawn;
 }
 
@@ -270,7 +292,7 @@ async function synthesize(mine: number) {
   shownSign = -2;
   avatar?.reset();
   renderTimeline();
-  renderPlotOptions();
+  void renderPlotOptions();
   document.body.dataset.clip = String(mine);
   const seconds = clip.frameCount / clip.frameRate;
   const cut = clip.diagnostics.find((d) => d.code === 'synth.too-long');
@@ -279,6 +301,8 @@ async function synthesize(mine: number) {
     : 'Nothing to sign.';
   playback.load(clip, signs.length > 0);
   updatePlayButton();
+  // The new clip's first frame, without waiting for the next animation frame.
+  if (drawNow()) document.body.dataset.clipDrawn = String(mine);
 }
 
 function glossOf(index: number): string {
@@ -286,7 +310,7 @@ function glossOf(index: number): string {
   return s ? (s.gloss ?? `sign ${index + 1}`) : '';
 }
 
-function renderSigns(list: Sign[], isCurrent: () => boolean): Promise<boolean> {
+function renderSigns(list: Sign[], signPicture: (sign: Sign) => SVGSVGElement, isCurrent: () => boolean): Promise<boolean> {
   return renderInChunks(
     signsList,
     list,
@@ -400,9 +424,22 @@ function loop() {
   if (document.hidden) return playback.resync();
   const now = performance.now();
   playback.tick(now);
-  if (stage?.renderIfNeeded()) stats.longestDraw = Math.max(stats.longestDraw, performance.now() - now);
+  const posed = performance.now();
+  if (stage?.renderIfNeeded()) {
+    const end = performance.now();
+    stats.longestDraw = Math.max(stats.longestDraw, end - now);
+    stats.frames.record(posed - now, end - posed);
+    if (avatar) avatarDrawn();
+  }
 }
 requestAnimationFrame(loop);
+
+/** Draws the stage now if anything changed (a new avatar, a new clip's first frame); true if it drew. */
+function drawNow(): boolean {
+  const drew = stage?.renderIfNeeded() ?? false;
+  if (drew && avatar) avatarDrawn();
+  return drew;
+}
 
 // ---- stage and avatars -------------------------------------------------------------------------
 async function setupStage() {
@@ -458,14 +495,13 @@ async function loadAvatarNamed(name: string): Promise<Avatar | null> {
   const loading = $<HTMLParagraphElement>('loading');
   loading.hidden = false;
   try {
-    const { loadAvatar } = await import('../avatar/load.ts');
-    const [glb, profile] = await Promise.all([
-      fetch(`${import.meta.env.BASE_URL}avatars/${name}.glb`).then((r) => (r.ok ? r.arrayBuffer() : Promise.reject(new Error(`${name}.glb: HTTP ${r.status}`)))),
-      fetch(`${import.meta.env.BASE_URL}avatars/${name}.json`).then((r) => (r.ok ? (r.json() as Promise<AvatarProfile>) : Promise.reject(new Error(`${name}.json: HTTP ${r.status}`)))),
-    ]);
-    const next = await loadAvatar(glb, profile);
+    const [{ loadAvatar }, files] = await Promise.all([import('../avatar/load.ts'), avatarFiles(name)]);
+    const next = await loadAvatar(files.glb, files.profile);
+    // Shaders compile while the page stays responsive; a failure here is the first draw's to report.
+    await stage.compile(next).catch(() => undefined);
     avatar = next;
     stage.setAvatar(next);
+    drawNow(); // the rest pose, before the dictionaries, fonts and curves arrive
     return next;
   } catch (error) {
     playerStatus.textContent = `The avatar could not be loaded: ${error instanceof Error ? error.message : String(error)}`;
@@ -477,6 +513,8 @@ async function loadAvatarNamed(name: string): Promise<Avatar | null> {
 
 const avatarChoice = $<HTMLSelectElement>('avatar-choice');
 avatarChoice.value = store.get('avatar') ?? 'ada';
+// The avatar's files first: their download starts before three.js and the stage arrive.
+avatarFiles(avatarChoice.value).catch(() => undefined); // a failure is shown when the avatar is loaded
 avatarChoice.addEventListener('change', () => {
   store.set('avatar', avatarChoice.value);
   avatarReady = loadAvatarNamed(avatarChoice.value);
@@ -491,6 +529,7 @@ for (const button of document.querySelectorAll<HTMLButtonElement>('[data-save]')
     if (signs.length === 0) return void (status.textContent = 'No sign to save.');
     const kind = button.dataset.save;
     const name = `${baseName()}.${kind}`;
+    const { download, toFsw, toSwml, toSvg, toPng } = await later.exports();
     if (kind === 'fsw') download(name, toFsw(signs));
     else if (kind === 'swml') download(name, toSwml(signs), 'application/xml');
     else if (kind === 'svg') download(name, toSvg(signs), 'image/svg+xml');
@@ -500,10 +539,13 @@ for (const button of document.querySelectorAll<HTMLButtonElement>('[data-save]')
 
 // Animation files are made in the Worker from the clip and the avatar's mesh data (read from the
 // three.js scene once per avatar); video is recorded from the canvas while the clip plays once.
-const exportsPanel = animationExports({ panel: $('export-progress'), bar: $<HTMLProgressElement>('export-bar'), text: $('export-text'), save: $<HTMLButtonElement>('export-save'), cancel: $<HTMLButtonElement>('export-cancel') });
+let exportsPanel: ReturnType<Awaited<ReturnType<typeof later.exports>>['animationExports']> | undefined;
 const meshData = new WeakMap<Avatar, AvatarData>();
 for (const button of document.querySelectorAll<HTMLButtonElement>('[data-export]'))
-  button.addEventListener('click', () => {
+  button.addEventListener('click', async () => {
+    const { animationExports, recordVideo, avatarData, checkClip, exportName, FILE_FORMATS } = await later.exports();
+    exportsPanel ??= animationExports({ panel: $('export-progress'), bar: $<HTMLProgressElement>('export-bar'), text: $('export-text'), save: $<HTMLButtonElement>('export-save'), cancel: $<HTMLButtonElement>('export-cancel') });
+    const panel = exportsPanel;
     const format = button.dataset.export as AnimationFormat;
     const shown = clip;
     const body = avatar;
@@ -513,7 +555,7 @@ for (const button of document.querySelectorAll<HTMLButtonElement>('[data-export]
       // Filmed frame by frame at the player's current view; the player shows its frame again after.
       const shownFrame = playback.frame;
       const source = { canvas, frameRate: shown.frameRate, frameCount: shown.frameCount, showFrame: (f: number) => { body.applyFrame(shown, f); stage?.invalidate(); stage?.renderIfNeeded(); } };
-      return void exportsPanel.run(exportName(glosses, 'webm'), 'video/webm', (progress, signal) => {
+      return void panel.run(exportName(glosses, 'webm'), 'video/webm', (progress, signal) => {
         checkClip(shown);
         playback.pause();
         return recordVideo(source, progress, signal).finally(() => playback.seek(shownFrame));
@@ -521,7 +563,7 @@ for (const button of document.querySelectorAll<HTMLButtonElement>('[data-export]
     }
     const f = FILE_FORMATS[format];
     const name = exportName(glosses, f.extension);
-    void exportsPanel.run(name, f.mime, async (progress, signal) => {
+    void panel.run(name, f.mime, async (progress, signal) => {
       let data = meshData.get(body);
       if (!data) {
         meshData.set(body, (data = avatarData(body))); // reads the rest pose: show the frame again
@@ -534,10 +576,11 @@ for (const button of document.querySelectorAll<HTMLButtonElement>('[data-export]
   });
 
 // ---- plots -------------------------------------------------------------------------------------
-function renderPlotOptions() {
+async function renderPlotOptions() {
+  plots ??= await later.plots();
   if (!clip) return;
   const previous = new Set([...plotParams.selectedOptions].map((o) => o.value));
-  const options = driven(clip);
+  const options = plots.driven(clip);
   plotParams.replaceChildren(...options.map((o) => new Option(o.label, o.id, false, previous.has(o.id))));
   if (plotParams.selectedOptions.length === 0) {
     // Something to look at from the start: the right elbow and shoulder, when driven.
@@ -547,10 +590,11 @@ function renderPlotOptions() {
 }
 
 function redrawPlot() {
+  if (!plots) return;
   plotBase.width = plotCanvas.width;
   plotBase.height = plotCanvas.height;
-  const series = drawPlot(plotBase, clip, [...plotParams.selectedOptions].map((o) => o.value));
-  drawPlayhead(plotCanvas, plotBase, clip?.frameCount ?? 0, playback.frame);
+  const series = plots.drawPlot(plotBase, clip, [...plotParams.selectedOptions].map((o) => o.value));
+  plots.drawPlayhead(plotCanvas, plotBase, clip?.frameCount ?? 0, playback.frame);
   $<HTMLUListElement>('plot-legend').replaceChildren(
     ...series.map((s) => {
       const li = document.createElement('li');
@@ -568,7 +612,7 @@ plotParams.addEventListener('change', redrawPlot);
 // ---- start -------------------------------------------------------------------------------------
 declare global {
   interface Window {
-    __app: { readonly state: { frame: number; sign: number; playing: boolean; frameCount: number; speed: number; source: Source }; playback: Playback; stats: { longestDraw: number }; jointPosition(name: string): number[] | null; project(name: string): [number, number] | null };
+    __app: { readonly state: { frame: number; sign: number; playing: boolean; frameCount: number; speed: number; source: Source }; playback: Playback; stats: { longestDraw: number; frames: FrameStats }; jointPosition(name: string): number[] | null; project(name: string): [number, number] | null };
   }
 }
 window.__app = {
@@ -582,9 +626,17 @@ window.__app = {
   project: (name) => (avatar && stage ? stage.project(avatar.jointPosition(name)) : null),
 };
 
+// The avatar first; then, once it is drawn (or cannot be), the rest of the page (first-view.ts).
 void (async () => {
+  void import('../avatar/load.ts'); // fetched beside three.js, not after it
   await setupStage();
   avatarReady = loadAvatarNamed(avatarChoice.value);
+  if (!(await avatarReady)) noAvatar();
+  await firstView;
+  // The offline kiosk's precache (19 MB) downloads after the first view, not beside it.
+  void import('./pwa.ts');
+  if (source === 'notation') void read();
+  const { languageName, setupDictionaries } = await later.dictionaries();
   const refresh = () => {
     if (!dictionaries) return;
     const current = languageSelect.value || store.get('language') || 'ase';
@@ -594,5 +646,4 @@ void (async () => {
   };
   dictionaries = await setupDictionaries(refresh);
   refresh();
-  if (source === 'notation') void read();
 })();

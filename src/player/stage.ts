@@ -27,6 +27,9 @@ export interface Stage {
   invalidate(): void;
   /** Draws now if stale and visible; returns whether it drew. Called from the app's frame loop. */
   renderIfNeeded(): boolean;
+  /** Compiles the avatar's shaders with this stage's lights before it is shown (in parallel where
+   * the browser has KHR_parallel_shader_compile), so its first draw does not wait for them. */
+  compile(avatar: Avatar): Promise<void>;
   /** True when the client point (CSS px) hits the avatar's mesh. */
   hitsAvatar(clientX: number, clientY: number): boolean;
   /** Where a point of the scene (metres) is drawn: CSS px from the canvas's top left corner. */
@@ -170,6 +173,9 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       dirty = false;
       renderer.render(scene, camera);
       return true;
+    },
+    async compile(next) {
+      if (!contextLost) await renderer.compileAsync(next.scene, camera, scene);
     },
     hitsAvatar(clientX, clientY) {
       if (!avatar) return false;
