@@ -196,7 +196,7 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
   // 3. Twist chains.
   const centerOf = new Map(profile.joints.map((j) => [j.name, new Vector3(...j.center)]));
   const chains: TwistChain[] = [];
-  const twist = (profile.twist as { joint: string; parent: string; child: string; share: number; bap?: string[] }[] | undefined) ?? [];
+  const twist = profile.twist ?? [];
   for (const t of twist) {
     const j = nodeIndex.get(t.parent);
     const h = nodeIndex.get(t.joint);

@@ -16,8 +16,7 @@ import type { FbaClip } from '../mpeg4/clip.ts';
 import { FAP_COUNT } from '../mpeg4/clip.ts';
 import { EXPRESSION_STRIDE, VISEME_STRIDE } from '../../tables/fap.ts';
 import { EXPRESSION_MORPHS, VISEME_MORPHS } from '../../tables/viseme-expression-arkit.ts';
-import type { Vec3 } from '../kinematics/quat.ts';
-import type { AvatarProfile } from './profile.ts';
+import type { AvatarProfile, ProfileFapSide } from './profile.ts';
 
 export interface FapMorphs {
   /** Morph target names, index = slot. */
@@ -35,8 +34,6 @@ export interface FapMorphs {
 
 type MorphSet = { slot: number; weight: number }[];
 
-type FapSide = { morphs: Record<string, number> }[];
-
 /** The profile's FAP → morph table with morph names numbered. */
 export function fapMorphs(profile: AvatarProfile): FapMorphs {
   const names: string[] = [];
@@ -48,13 +45,13 @@ export function fapMorphs(profile: AvatarProfile): FapMorphs {
     }
     return i;
   };
-  const list = (profile.faps as { fap: number; positive: FapSide; negative: FapSide }[] | undefined) ?? [];
+  const list = profile.faps ?? [];
   const faps = list.map((f) => {
-    const side = (s: FapSide) => Object.entries(s[0]?.morphs ?? {}).map(([m, perUnit]) => ({ slot: slotOf(m), perUnit }));
+    const side = (s: ProfileFapSide) => Object.entries(s[0]?.morphs ?? {}).map(([m, perUnit]) => ({ slot: slotOf(m), perUnit }));
     return { column: f.fap - 1, positive: side(f.positive), negative: side(f.negative) };
   });
   // A profile without a morphTargets list (older profiles) takes every unit of the table.
-  const carried = (profile.morphTargets as { names?: string[] } | undefined)?.names;
+  const carried = profile.morphTargets?.names;
   const has = (m: string) => !carried || carried.includes(m);
   const set = (table: Readonly<Record<number, Readonly<Record<string, number>>>>, count: number): MorphSet[] =>
     Array.from({ length: count }, (_, id) =>
@@ -127,7 +124,7 @@ export function frameMorphWeightsInto(table: FapMorphs, clip: FaceFrameSource, f
 
 /** The profile's FAP-driven joints (eyeballs, head), axes normalised; `joint` as the profile names it. */
 export function fapJoints(profile: AvatarProfile): FapJoint[] {
-  const list = (profile.fapJoints as { fap: number; joint: string; axis: Vec3 }[] | undefined) ?? [];
+  const list = profile.fapJoints ?? [];
   return list.map((fj) => {
     const n = Math.hypot(...fj.axis) || 1;
     return { column: fj.fap - 1, joint: fj.joint, axis: [fj.axis[0] / n, fj.axis[1] / n, fj.axis[2] / n] };

@@ -37,15 +37,51 @@ export interface ProfileTwist {
   bap?: string[];
 }
 
+/** One side of a FAP's morph calibration: morph name → weight per FAP unit (the first entry is used). */
+export type ProfileFapSide = {
+  morphs: Record<string, number>;
+  /** How the build measured it: the vertex that moves most, and how far (m) at weight 1. */
+  measured?: { vertex: number; displacementAtWeight1: number };
+}[];
+
+/** A FAP driven by morph targets (scripts/avatars/build_avatars.py measures them on the mesh). */
+export interface ProfileFap {
+  /** FAP id 1–68. */
+  fap: number;
+  name?: string;
+  positive: ProfileFapSide;
+  negative: ProfileFapSide;
+}
+
+/** A FAP driven by a joint rotation (eyeballs): `axis` in the humanoid frame, value × 1e-5 rad. */
+export interface ProfileFapJoint {
+  fap: number;
+  /** The profile's joint name. */
+  joint: string;
+  axis: Vec3;
+}
+
+/**
+ * An avatar profile (public/avatars/<name>.json, written by scripts/avatars/build.sh; or made from a
+ * scene by src/avatar/retarget.ts). The fields the code reads are typed here; the build's notes
+ * (units, measurement, credits text) are read by people, and stay in the file untyped.
+ */
 export interface AvatarProfile {
   name: string;
   glb: string;
+  licence?: string;
   joints: ProfileJoint[];
   sites: ProfileSite[];
   palmNormalRest: { l: Vec3; r: Vec3 };
   twist?: ProfileTwist[];
   fapu: { ES0: number; IRISD0: number; ENS0: number; MNS0: number; MW0: number };
-  [more: string]: unknown;
+  /** FAPs the face morphs drive; absent on a profile without a face. */
+  faps?: ProfileFap[];
+  /** The morph targets the glTF carries (older profiles: absent, every unit of the table). */
+  morphTargets?: { mesh?: string; names?: string[] };
+  fapJoints?: ProfileFapJoint[];
+  /** The bone naming scheme of a profile made from a scene (src/avatar/retarget.ts). */
+  retargetedFrom?: string;
 }
 
 /**

@@ -10,7 +10,7 @@ import { MIXAMO_SITES, MIXAMO_TO_HANIM, stripMixamoPrefix } from '../../tables/r
 import { VRM_TO_HANIM } from '../../tables/retarget-vrm.ts';
 import type { Vec3 } from '../kinematics/quat.ts';
 import type { NamingScheme } from './binding.ts';
-import type { AvatarProfile, ProfileJoint, ProfileSite } from './profile.ts';
+import type { AvatarProfile, ProfileFapJoint, ProfileJoint, ProfileSite } from './profile.ts';
 
 const ISO_TO_11 = new Map<string, HAnimJointName>(Object.entries(HANIM_JOINTS).map(([k, v]) => [v.iso, k as HAnimJointName]));
 
@@ -227,7 +227,7 @@ export function profileFromScene(
   const le = pos('l_eyeball_joint');
   const re = pos('r_eyeball_joint');
   const es = le && re ? le.distanceTo(re) : 0;
-  const fapJoints = [
+  const fapJoints: ProfileFapJoint[] = [
     { fap: 23, joint: 'l_eyeball_joint', axis: [0, 1, 0] },
     { fap: 24, joint: 'r_eyeball_joint', axis: [0, 1, 0] },
     { fap: 25, joint: 'l_eyeball_joint', axis: [1, 0, 0] },

@@ -2,6 +2,7 @@
 // along the movement path, contacts reached by arm IK, face and body key frames placed on the BAP
 // timeline and interpolated, so BAP and FAP frame counts are always equal.
 import { BAPS } from '../../tables/bap.ts';
+import type { HAnimSiteName } from '../../tables/hanim-joints.ts';
 import { BAP_COUNT, FAP_COUNT } from '../mpeg4/clip.ts';
 import { JOINT_BAPS, jointRotation, writeJointRotation } from '../kinematics/bap-rotation.ts';
 import { IDENTITY, add, axisAngle, conjugate, dot, mul, rotate, scale, sub, unit, type Quat, type Vec3 } from '../kinematics/quat.ts';
@@ -52,7 +53,7 @@ export interface Rig {
   /** Each palm site, and its offset from the wrist in the default pose. */
   palms: Record<HandSide, { site: SkeletonSite; offset: Vec3 }>;
   /** Sites by name. */
-  sites: ReadonlyMap<string, SkeletonSite>;
+  sites: ReadonlyMap<HAnimSiteName, SkeletonSite>;
   /** The places of tables/body-places.ts as sites that move with their joints, with their normals. */
   places: ReadonlyMap<string, SkeletonSite & { normal: Vec3 }>;
   /** Each hand's thumb-side direction across the knuckles (little → index knuckle), default pose. */
@@ -67,7 +68,7 @@ export function makeRig(skeleton: Skeleton, body: BodyLandmarks): Rig {
   const chains = { r: armChain(skeleton, 'r'), l: armChain(skeleton, 'l') };
   const below = (wrist: number) => driven.filter((d) => isBelow(skeleton, d.index, wrist));
   const arm = (c: ArmChain) => driven.filter((d) => d.index === c.shoulder || d.index === c.elbow || d.index === c.wrist);
-  const sites = new Map(skeleton.sites.map((s) => [s.name as string, s]));
+  const sites = new Map(skeleton.sites.map((s) => [s.name, s]));
   const palm = (side: HandSide) => {
     const site = sites.get(`${side}_palm`)!;
     return { site, offset: sub(site.position, skeleton.joints[chains[side].wrist]!.center) };

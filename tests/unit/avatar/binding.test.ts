@@ -267,11 +267,11 @@ describe.each(AVATARS)('%s', (name) => {
   it('FAP 3 open_jaw lowers the chin by the commanded distance (value × MNS0/1024)', async () => {
     const a = await avatar(name);
     const prof = profileOf(name);
-    const entry = (prof.faps as { fap: number; positive: { measured: { displacementAtWeight1: number } }[] }[]).find((f) => f.fap === 3)!;
+    const entry = prof.faps!.find((f) => f.fap === 3)!;
     // The vertex the profile measured: the one jawOpen moves most down, in the chin region
     // (midline, more than 1.5 cm below the mouth).
     const mouthY = prof.sites.find((x) => x.name === 'mouth')!.position[1];
-    const target = entry.positive[0]!.measured.displacementAtWeight1;
+    const target = entry.positive[0]!.measured!.displacementAtWeight1;
     const { mesh, index } = mostMovedVertex(a.scene, 'jawOpen', new Vector3(0, -1, 0), (p) => Math.abs(p.x) < 0.01 && p.y < mouthY, (d) => -Math.abs(d - target));
     const moved = morphDisplacement(mesh, 'jawOpen', index, new Vector3(0, -1, 0));
     expect(moved).toBeCloseTo(target, 3);

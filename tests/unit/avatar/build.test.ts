@@ -7,6 +7,7 @@ import { join } from 'node:path';
 import * as THREE from 'three';
 import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { gltfLoader } from '../../../src/avatar/load.ts';
+import type { AvatarProfile } from '../../../src/avatar/profile.ts';
 import validator from 'gltf-validator';
 import { HANIM_SITES } from '../../../tables/hanim-joints.ts';
 
@@ -43,18 +44,6 @@ const MORPHS = [
   'tongueTipLeft', 'tongueTipRight', 'tongueTipUp', 'tongueTipDown', 'tongueUp', 'tongueDown',
 ];
 
-interface Profile {
-  name: string;
-  licence: string;
-  joints: { name: string; node: string; hanim11: string | null; parent: string | null; center: number[] }[];
-  sites: { name: string; node: string; parent: string; position: number[] }[];
-  twist: { joint: string }[];
-  fapu: Record<'ES0' | 'IRISD0' | 'ENS0' | 'MNS0' | 'MW0', number>;
-  faps: { fap: number; positive: { morphs: Record<string, number> }[]; negative: { morphs: Record<string, number> }[] }[];
-  morphTargets: { names: string[] };
-  palmNormalRest: { l: number[]; r: number[] };
-}
-
 function load(buf: Buffer): Promise<GLTF> {
   const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength) as ArrayBuffer;
   return new Promise((res, rej) => gltfLoader().parse(ab, '', res, rej));
@@ -63,7 +52,7 @@ function load(buf: Buffer): Promise<GLTF> {
 describe.each(names)('avatar %s', (name) => {
   const file = join(dir, `${name}.glb`);
   const bytes = readFileSync(file);
-  const profile = JSON.parse(readFileSync(join(dir, `${name}.json`), 'utf8')) as Profile;
+  const profile = JSON.parse(readFileSync(join(dir, `${name}.json`), 'utf8')) as AvatarProfile;
   let gltf: GLTF;
   const pos = (n: string): THREE.Vector3 => {
     const o = gltf.scene.getObjectByName(n);
@@ -110,7 +99,7 @@ describe.each(names)('avatar %s', (name) => {
     });
     expect(dict).toBeDefined();
     expect(Object.keys(dict!).sort()).toEqual([...MORPHS].sort());
-    expect([...profile.morphTargets.names].sort()).toEqual([...MORPHS].sort());
+    expect([...profile.morphTargets!.names!].sort()).toEqual([...MORPHS].sort());
   });
 
   it('profile matches the glb', () => {
@@ -126,13 +115,13 @@ describe.each(names)('avatar %s', (name) => {
       expect(gltf.scene.getObjectByName(s.node), s.node).toBeDefined();
       expect(gltf.scene.getObjectByName(s.node)!.parent!.name).toBe(s.parent);
     }
-    for (const t of profile.twist) expect(gltf.scene.getObjectByName(t.joint), t.joint).toBeDefined();
+    for (const t of profile.twist!) expect(gltf.scene.getObjectByName(t.joint), t.joint).toBeDefined();
     const h11 = new Map(profile.joints.map((j) => [j.name, j.hanim11]));
     expect(h11.get('humanoid_root')).toBe('HumanoidRoot');
     expect(h11.get('l_radiocarpal')).toBe('l_wrist');
     expect(h11.get('l_carpometacarpal_1')).toBe('l_thumb1');
     expect(h11.get('r_carpal_distal_interphalangeal_5')).toBe('r_pinky3');
-    for (const f of profile.faps) {
+    for (const f of profile.faps!) {
       for (const r of [...f.positive, ...f.negative]) {
         for (const [m, w] of Object.entries(r.morphs)) {
           expect(MORPHS).toContain(m);
@@ -141,7 +130,7 @@ describe.each(names)('avatar %s', (name) => {
         }
       }
     }
-    expect(profile.faps.find((f) => f.fap === 3)?.positive[0]?.morphs.jawOpen).toBeGreaterThan(0);
+    expect(profile.faps!.find((f) => f.fap === 3)?.positive[0]?.morphs.jawOpen).toBeGreaterThan(0);
     // FAPU: plausible adult face distances in metres
     expect(profile.fapu.ES0).toBeGreaterThan(0.05); expect(profile.fapu.ES0).toBeLessThan(0.075);
     expect(profile.fapu.IRISD0).toBeGreaterThan(0.008); expect(profile.fapu.IRISD0).toBeLessThan(0.02);

@@ -88,7 +88,7 @@ describe('frameMorphWeightsInto (ada profile)', () => {
 
   it('a low-level FAP moving a morph has priority over the viseme on it; the viseme keeps the others', () => {
     const w = weights(viseme(VISEMES.a.id, 0, 63, { open_jaw: 200 }));
-    const jawPerUnit = (profileOf('ada').faps as { fap: number; positive: { morphs: Record<string, number> }[] }[]).find((f) => f.fap === 3)!.positive[0]!.morphs.jawOpen!;
+    const jawPerUnit = profileOf('ada').faps!.find((f) => f.fap === 3)!.positive[0]!.morphs.jawOpen!;
     expect(w('jawOpen')).toBeCloseTo(200 * jawPerUnit, 6);
     expect(w('mouthLowerDownLeft')).toBeCloseTo(0.3, 6);
     // A masked FAP at 0 is not a motion: the viseme shows.
