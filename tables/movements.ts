@@ -10,7 +10,8 @@
  * (Papadogiorgaki et al.) gives the rule N = k·D·P and +2 / +4 frames for single / double contact;
  * k, the number of key-frame segments of a movement, is ours: one per straight stroke, one per quarter
  * turn of a curve, four per full circle.
- * tests/unit/interpret/movement-table.test.ts checks every row against the names file.
+ * tests/unit/notation/iswa-categories.test.ts checks the movement bases' groups against the names file;
+ * tests/unit/keyframes/paths.test.ts samples every row's path (each starts where the hand is).
  *
  * Row format: [base, descriptor]. Sizes are path extents: small 4 cm, medium 8 cm, large 14 cm,
  * largest 22 cm (MOVEMENT_SIZES). `arc` in degrees. `hits`: the curve bends out of its plane into the

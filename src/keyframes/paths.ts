@@ -30,7 +30,8 @@ const rotateIn = (d: Vec3, left: Vec3, angle: number): Vec3 => add(scale(d, Math
  * toward `left`; returns the start heading and its own left, for arcPoint. */
 const arcFrame = (d: Vec3, left: Vec3, before: number): [Vec3, Vec3] => [rotateIn(d, left, -before), rotateIn(d, left, Math.PI / 2 - before)];
 
-/** Samples one movement; `phase` shifts repeated movements for the second hand of an alternation. */
+/** Samples one movement at t ∈ [0, 1]. The second hand of an alternation is sampled at a shifted t by
+ * its caller (sign-frames.ts), not here. */
 export function samplePath(m: MovementPlan, t: number): PathSample {
   const { row } = m;
   const size = MOVEMENT_SIZES[row.size];
