@@ -87,8 +87,3 @@ export const MIXAMO_SITES = {
   RightHandRing4: 'r_ring_distal_tip',
   RightHandPinky4: 'r_pinky_distal_tip',
 } as const satisfies Record<string, HAnimSiteName>;
-
-/** The bone name without a Mixamo prefix (`mixamorig:Hips`, `mixamorig1_Hips`, `mixamorigHips` → `Hips`). */
-export function stripMixamoPrefix(name: string): string {
-  return name.replace(/^mixamorig\d*[:_]?/, '');
-}

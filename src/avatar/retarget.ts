@@ -6,13 +6,18 @@
 // (local = restLocal · (restWorld⁻¹ · R · restWorld)).
 import { Matrix4, Object3D, Quaternion, Vector3 } from 'three';
 import { HANIM_JOINTS, HANIM_SITES, type HAnimJointName, type HAnimSiteName } from '../../tables/hanim-joints.ts';
-import { MIXAMO_SITES, MIXAMO_TO_HANIM, stripMixamoPrefix } from '../../tables/retarget-mixamo.ts';
+import { MIXAMO_SITES, MIXAMO_TO_HANIM } from '../../tables/retarget-mixamo.ts';
 import { VRM_TO_HANIM } from '../../tables/retarget-vrm.ts';
 import type { Vec3 } from '../kinematics/quat.ts';
 import type { NamingScheme } from './binding.ts';
 import type { AvatarProfile, ProfileFapJoint, ProfileJoint, ProfileSite } from './profile.ts';
 
 const ISO_TO_11 = new Map<string, HAnimJointName>(Object.entries(HANIM_JOINTS).map(([k, v]) => [v.iso, k as HAnimJointName]));
+
+/** The bone name without a Mixamo prefix (`mixamorig:Hips`, `mixamorig1_Hips`, `mixamorigHips` → `Hips`). */
+function stripMixamoPrefix(name: string): string {
+  return name.replace(/^mixamorig\d*[:_]?/, '');
+}
 
 /** The H-Anim joint a bone name stands for under a naming scheme, if any. */
 export function hanimJointOf(name: string, scheme: Exclude<NamingScheme, 'profile'>): HAnimJointName | null {
