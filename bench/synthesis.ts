@@ -1,16 +1,71 @@
-// Synthesis speed: signs per second over the whole SignPuddle ASL dictionary, single-threaded.
-// Prints numbers; asserts nothing. Needs ../shared/data (says so otherwise). Optional argument: a
-// sign limit for a quick run.
+// Synthesis speed: signs per second over the whole SignPuddle ASL dictionary, single-threaded, and
+// how far that is from the floor. Prints numbers; asserts nothing. Needs ../shared/data (says so
+// otherwise). Arguments: runs (default 3) and a sign limit for a quick run.
+//
+// The floor is the least any synthesizer must spend: writing the values of its output. For each
+// sign, with the frame count its clip has, it allocates the clip's BAP and FAP rows (frames × 186 and
+// frames × 68 Int32, as assemble() does) and writes every value once from a cheap per-value
+// expression (so the writes cannot be folded into a memset). Nothing else: no reading, no
+// interpreting, no IK. "× floor" = synthesis time / floor time over the same frames.
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { parseSpml } from '../src/notation/index.ts';
-import { describeTally, synthesizeAll } from '../scripts/synthesize-corpus.ts';
+import { synthesize } from '../src/keyframes/synthesize.ts';
+import { BAP_COUNT, FAP_COUNT } from '../src/mpeg4/clip.ts';
 
 const path = resolve(import.meta.dirname, '../../shared/data/sgn4.spml');
 if (!existsSync(path)) {
   console.log(`no ${path}: nothing to measure`);
   process.exit(0);
 }
-const limit = Number(process.argv[2] ?? Infinity);
+const runs = Math.max(1, Number(process.argv[2] ?? 3));
+const limit = Number(process.argv[3] ?? Infinity);
 const signs = parseSpml(readFileSync(path, 'utf8')).entries.flatMap((e) => (e.sign ? [e.sign] : [])).slice(0, limit);
-for (const line of describeTally(synthesizeAll(signs))) console.log(line.trim());
+
+/** Milliseconds to synthesize every sign alone (as the dictionary view does), and the frame counts. */
+function synthesisRun(): { ms: number; frames: number[] } {
+  const frames: number[] = [];
+  const t0 = performance.now();
+  for (const sign of signs) frames.push(synthesize([sign]).frameCount);
+  return { ms: performance.now() - t0, frames };
+}
+
+let sink = 0;
+/** Milliseconds to allocate and write the BAP and FAP values of clips of these frame counts. */
+function floorRun(frames: readonly number[]): number {
+  const t0 = performance.now();
+  for (const n of frames) {
+    const bap = new Int32Array(n * BAP_COUNT);
+    const fap = new Int32Array(n * FAP_COUNT);
+    for (let i = 0; i < bap.length; i++) bap[i] = (i * 7) & 1023;
+    for (let i = 0; i < fap.length; i++) fap[i] = (i * 5) & 511;
+    sink += bap[bap.length - 1]! + fap[fap.length - 1]!;
+  }
+  return performance.now() - t0;
+}
+
+const stats = (values: number[], digits: number) => {
+  const s = [...values].sort((a, b) => a - b);
+  return `median ${s[Math.floor(s.length / 2)]!.toFixed(digits)} (${s[0]!.toFixed(digits)}–${s[s.length - 1]!.toFixed(digits)})`;
+};
+
+const rates: number[] = [];
+const floors: number[] = [];
+const ratios: number[] = [];
+let totalFrames = 0;
+for (let run = 0; run < runs; run++) {
+  const { ms, frames } = synthesisRun();
+  totalFrames = frames.reduce((a, b) => a + b, 0);
+  // The floor is timed a few times per run (it is short) and its least taken: the JIT's first pass
+  // and a stray GC would otherwise make the ratio look better than it is.
+  const floor = Math.min(...Array.from({ length: 5 }, () => floorRun(frames)));
+  rates.push((signs.length / ms) * 1000);
+  floors.push(floor);
+  ratios.push(ms / floor);
+  console.log(`  run ${run + 1}: ${Math.round(ms)} ms synthesis, ${floor.toFixed(1)} ms floor`);
+}
+console.log(`synthesized ${signs.length} signs alone, ${totalFrames} frames, ${runs} runs (Node ${process.version}):`);
+console.log(`  signs/s: ${stats(rates, 1)}`);
+console.log(`  floor (allocate and write ${totalFrames} × ${BAP_COUNT + FAP_COUNT} Int32 values): ${stats(floors, 1)} ms`);
+console.log(`  × floor: ${stats(ratios, 1)}   goal ≤ 10`);
+if (sink === 0.5) console.log(sink); // keeps the floor's writes observable

@@ -262,11 +262,61 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
   const wristNodes = { l: byHanim.get('l_wrist'), r: byHanim.get('r_wrist') };
   const palmRest = profile.palmNormalRest;
 
-  function writeNodes(): void {
-    for (const b of nodes) {
-      if (b.identityRest) b.node.quaternion.copy(b.w);
-      else b.node.quaternion.copy(b.pre).multiply(b.w).multiply(b.restWorld);
+  // applyFrame updates the world matrices of the subtrees under the bound nodes that moved (in most
+  // frames the arms, hands and face, not the legs, hair and meshes): the bound nodes parents first,
+  // each with its nearest bound ancestor (−1: none).
+  const depth = (o: Object3D) => {
+    let d = 0;
+    for (let p = o.parent; p; p = p.parent) d++;
+    return d;
+  };
+  const topDown = nodes.map((_, i) => i).sort((a, b) => depth(nodes[a]!.node) - depth(nodes[b]!.node));
+  const boundAt = new Map(nodes.map((b, i) => [b.node, i]));
+  const boundParent = nodes.map((b) => {
+    for (let p = b.node.parent; p && p !== scene; p = p.parent) {
+      const i = boundAt.get(p);
+      if (i !== undefined) return i;
     }
+    return -1;
+  });
+  /** Per bound node: its local transform changed this frame; its world matrix is updated. */
+  const moved = new Uint8Array(nodes.length);
+  const updated = new Uint8Array(nodes.length);
+  /** The avatar root's world matrix at the last update: when it moves, everything is updated. */
+  const rootWorld = new Matrix4();
+
+  function writeNodes(): void {
+    for (let i = 0; i < nodes.length; i++) {
+      const b = nodes[i]!;
+      // Each write to an Object3D's quaternion recomputes its Euler `rotation` (three's onChange):
+      // the product is made in scratch, and a node whose rotation is unchanged (most of the body
+      // in most frames) is not written at all.
+      const q = b.identityRest ? b.w : qC.copy(b.pre).multiply(b.w).multiply(b.restWorld);
+      const to = b.node.quaternion;
+      if (to.x !== q.x || to.y !== q.y || to.z !== q.z || to.w !== q.w) {
+        to.copy(q);
+        moved[i] = 1;
+      }
+    }
+  }
+
+  /** World matrices as scene.updateMatrixWorld(true) leaves them, redoing only the moved subtrees. */
+  function updateMatrices(): void {
+    scene.updateWorldMatrix(true, false);
+    if (!scene.matrixWorld.equals(rootWorld)) {
+      scene.updateMatrixWorld(true);
+      rootWorld.copy(scene.matrixWorld);
+    } else {
+      for (const i of topDown) {
+        const p = boundParent[i]!;
+        updated[i] = p >= 0 ? updated[p]! : 0;
+        if (moved[i] && !updated[i]) {
+          nodes[i]!.node.updateMatrixWorld(true);
+          updated[i] = 1;
+        }
+      }
+    }
+    moved.fill(0);
   }
 
   function reset(): void {
@@ -278,6 +328,8 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
     morphWeights.fill(0);
     for (const m of morphMeshes) m.mesh.morphTargetInfluences!.fill(0);
     scene.updateMatrixWorld(true);
+    rootWorld.copy(scene.matrixWorld);
+    moved.fill(0);
   }
 
   function applyFrame(clip: FbaClip, frame: number): void {
@@ -312,7 +364,11 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
         const v = ROW[t.column]!;
         if (v !== 0) vA.addScaledVector(t.axis, t.sign * v * BAP_UNITS.mm.step);
       }
-      root.node.position.copy(vA.applyMatrix3(rootParentInv)).add(root.restPosition);
+      vA.applyMatrix3(rootParentInv).add(root.restPosition);
+      if (!root.node.position.equals(vA)) {
+        root.node.position.copy(vA);
+        moved[rootIndex] = 1;
+      }
     }
 
     frameMorphWeightsInto(morphTable, clip, frame, morphWeights);
@@ -323,7 +379,7 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
         if (k >= 0) inf[k] = morphWeights[i]!;
       }
     }
-    scene.updateMatrixWorld(true);
+    updateMatrices();
   }
 
   /**

@@ -65,16 +65,16 @@ export function fapMorphs(profile: AvatarProfile): FapMorphs {
 }
 
 /**
- * Morph weights of one face row (FAP id i at row[i − 1], FAPU) into out (one per name): the side the
- * value's sign picks, |value| · weight per unit, the largest contribution where FAPs share a morph
- * (profile.fapCombine), clamped to [0, 1].
+ * Morph weights of one face row (FAP id i at row[offset + i − 1], FAPU) into out (one per name): the
+ * side the value's sign picks, |value| · weight per unit, the largest contribution where FAPs share
+ * a morph (profile.fapCombine), clamped to [0, 1].
  */
-export function morphWeightsInto(table: FapMorphs, row: ArrayLike<number>, mask: ArrayLike<number>, out: Float64Array | Float32Array, driven?: Uint8Array): void {
+export function morphWeightsInto(table: FapMorphs, row: ArrayLike<number>, mask: ArrayLike<number>, out: Float64Array | Float32Array, driven?: Uint8Array, offset = 0): void {
   out.fill(0);
   driven?.fill(0);
   for (const f of table.faps) {
     if (!mask[f.column]) continue;
-    const v = row[f.column] ?? 0;
+    const v = row[offset + f.column] ?? 0;
     if (v === 0) continue;
     const a = Math.abs(v);
     for (const m of v > 0 ? f.positive : f.negative) {
@@ -101,21 +101,24 @@ function addSet(sets: readonly MorphSet[], id: number, scale: number, into: Floa
  * to [0, 1]. Out-of-range select values move nothing; blend and intensities are clamped to 0–63.
  */
 export function frameMorphWeightsInto(table: FapMorphs, clip: FaceFrameSource, frame: number, out: Float64Array | Float32Array): void {
-  morphWeightsInto(table, clip.fap.subarray(frame * FAP_COUNT, (frame + 1) * FAP_COUNT), clip.fapMask, out, table.lowDriven);
+  // Rows read at their offsets, not as subarrays: the player calls this every frame and allocates nothing.
+  morphWeightsInto(table, clip.fap, clip.fapMask, out, table.lowDriven, frame * FAP_COUNT);
   const high = table.high;
   high.fill(0);
   let any = false;
-  const v = clip.fapMask[0] && clip.visemes ? clip.visemes.subarray(frame * VISEME_STRIDE, (frame + 1) * VISEME_STRIDE) : null;
-  if (v && v.length === VISEME_STRIDE && v[0]! >= 0) {
-    const blend = Math.min(63, Math.max(0, v[2]!)) / 63;
-    addSet(table.visemes, v[0]!, blend, high);
-    addSet(table.visemes, v[1]!, 1 - blend, high);
+  const v = clip.fapMask[0] ? clip.visemes : undefined;
+  const vo = frame * VISEME_STRIDE;
+  if (v && v.length >= vo + VISEME_STRIDE && v[vo]! >= 0) {
+    const blend = Math.min(63, Math.max(0, v[vo + 2]!)) / 63;
+    addSet(table.visemes, v[vo]!, blend, high);
+    addSet(table.visemes, v[vo + 1]!, 1 - blend, high);
     any = true;
   }
-  const e = clip.fapMask[1] && clip.expressions ? clip.expressions.subarray(frame * EXPRESSION_STRIDE, (frame + 1) * EXPRESSION_STRIDE) : null;
-  if (e && e.length === EXPRESSION_STRIDE && e[0]! >= 0) {
-    addSet(table.expressions, e[0]!, Math.min(63, Math.max(0, e[1]!)) / 63, high);
-    addSet(table.expressions, e[2]!, Math.min(63, Math.max(0, e[3]!)) / 63, high);
+  const e = clip.fapMask[1] ? clip.expressions : undefined;
+  const eo = frame * EXPRESSION_STRIDE;
+  if (e && e.length >= eo + EXPRESSION_STRIDE && e[eo]! >= 0) {
+    addSet(table.expressions, e[eo]!, Math.min(63, Math.max(0, e[eo + 1]!)) / 63, high);
+    addSet(table.expressions, e[eo + 2]!, Math.min(63, Math.max(0, e[eo + 3]!)) / 63, high);
     any = true;
   }
   if (!any) return;
