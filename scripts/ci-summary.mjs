@@ -67,5 +67,7 @@ if (skippedCount) {
   console.log(`skipped (${skippedCount}):`);
   for (const [where, n] of skipped) console.log(`  ${where}${n > 1 ? ` (${n} tests)` : ''}`);
 }
-console.log(`${passed} passed, ${failed} failed, ${skippedCount} skipped`);
+// CI reads the last line, exactly "N passed, N failed": the skipped count goes on the line above it.
+console.log(`${skippedCount} skipped`);
+console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed > 0 ? 1 : 0);
