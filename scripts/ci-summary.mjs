@@ -1,4 +1,4 @@
-// Sums every runner's results into the one plain line CI reads: "N passed, N failed, N skipped".
+// Sums every runner's results into the one plain line CI reads last: "N passed, N failed" (skips listed above it).
 // Sources: vitest's JSON report, Playwright's JSON report, the corpus check's JSON, and the exit
 // codes of the steps (a step that failed without reporting a failing test counts as one failure,
 // so a broken type-check or a crashed runner can never read as green).
