@@ -57,14 +57,9 @@ try {
  * Row format: space-separated entries 'KKKKKWWHH' — the symbol key without its S (base, fill,
  * rotation in hex), then width and height, two decimal digits each. Units: FSW units.
  */
-const PACKED: readonly string[] = [
+export const GLYPH_SIZES_PACKED: readonly string[] = [
 ${lines.join('\n')}
 ];
-
-/** Symbol key without the S ('20500') → [width, height], FSW units. */
-export const GLYPH_SIZES: ReadonlyMap<string, readonly [number, number]> = new Map(
-  PACKED.flatMap((line) => line.split(' ')).map((e) => [e.slice(0, 5), [Number(e.slice(5, 7)), Number(e.slice(7, 9))]] as const),
-);
 `);
   console.log(`tables/glyph-sizes.ts: ${sizes.length} glyphs`);
 } finally {

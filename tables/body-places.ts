@@ -17,9 +17,9 @@
  * = place − anchor on ada in face heights (ada's face height, forehead to chin, is 0.1335 m), humanoid
  * frame (+x the signer's left, +y up, +z forward); `normal` = outward skin normal on ada, humanoid
  * frame (unnormalised). Rows are written for the middle or the signer's RIGHT side; `mirror: true`
- * adds the left twin (x of page, offset and normal negated, name prefix r_ → l_); `site` = the
- * avatar's own skin site for this place where it has one (its measured position and normal then
- * replace anchor, offset and normal); `extent` = radius
+ * stands for the left twin too (x of page, offset and normal negated, name prefix r_ → l_; added by
+ * src/interpret/space.ts); `site` = the avatar's own skin site for this place where it has one (its
+ * measured position and normal then replace anchor, offset and normal); `extent` = radius
  * of the skin area the place names, metres (trunk and shoulder places; face places are points).
  */
 import type { HAnimSiteName } from './hanim-joints.ts';
@@ -42,7 +42,8 @@ export interface BodyPlaceRow {
   readonly named?: boolean;
 }
 
-const ROWS: readonly BodyPlaceRow[] = [
+/** The places, middle and signer's right; src/interpret/space.ts adds the left twins of `mirror` rows. */
+export const BODY_PLACE_ROWS: readonly BodyPlaceRow[] = [
   // Head and face, inside the circle or on its rim.
   { name: 'forehead', page: [0, -0.6], anchor: 'forehead', offset: [0, 0, 0], normal: [0, 0.25, 1], site: 'forehead' },
   { name: 'r_forehead', page: [0.5, -0.6], anchor: 'forehead', offset: [-0.34, -0.02, -0.09], normal: [-0.35, 0.2, 1] },
@@ -66,18 +67,6 @@ const ROWS: readonly BodyPlaceRow[] = [
   { name: 'waist', page: [0, 4.5], anchor: 'navel', offset: [0, 0, 0], normal: [0, 0, 1], extent: 0.04 },
 ];
 
-const mirrored = (r: BodyPlaceRow): BodyPlaceRow => ({
-  ...r,
-  name: r.name.replace(/^r_/, 'l_'),
-  page: [-r.page[0], r.page[1]],
-  anchor: r.anchor.replace(/^r_/, 'l_') as HAnimSiteName,
-  ...(r.site ? { site: r.site.replace(/^r_/, 'l_') as HAnimSiteName } : {}),
-  offset: [-r.offset[0], r.offset[1], r.offset[2]],
-  normal: [-r.normal[0], r.normal[1], r.normal[2]],
-});
-
-/** Every place, left twins included. */
-export const BODY_PLACES: readonly BodyPlaceRow[] = ROWS.flatMap((r) => (r.mirror ? [r, mirrored(r)] : [r]));
 
 /** Face height of ada (forehead to chin site), metres: the unit of `offset`. */
 export const PLACE_UNIT_ADA = 0.1335;

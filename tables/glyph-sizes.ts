@@ -10,7 +10,7 @@
  * Row format: space-separated entries 'KKKKKWWHH' — the symbol key without its S (base, fill,
  * rotation in hex), then width and height, two decimal digits each. Units: FSW units.
  */
-const PACKED: readonly string[] = [
+export const GLYPH_SIZES_PACKED: readonly string[] = [
   '100001530 100012130 100023015 100033021 100041530 100052130 100063015 100073021 101001630 101011828 101023016 101041630',
   '101072818 103002030 105002230 106001526 106012328 106022615 106032823 106041526 106052328 106062615 106072823 10a001526',
   '10a012826 10a022615 10a032628 10a072628 10b001726 10b012130 10b041726 10b073021 10c001722 10c022318 10d001826 10e001530',
@@ -261,8 +261,3 @@ const PACKED: readonly string[] = [
   '37d000208 37d020508 37d040805 37d060802 37d0a0508 37d100308 37e1c0912 37e1e1209 37e561514 37e5e1514 384064235 387007408',
   '387020874 387207410 388007208 388020872 388107411 388207410 389007214 389021472 38a007221 38b006015 38b046015',
 ];
-
-/** Symbol key without the S ('20500') → [width, height], FSW units. */
-export const GLYPH_SIZES: ReadonlyMap<string, readonly [number, number]> = new Map(
-  PACKED.flatMap((line) => line.split(' ')).map((e) => [e.slice(0, 5), [Number(e.slice(5, 7)), Number(e.slice(7, 9))]] as const),
-);

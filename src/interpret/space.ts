@@ -7,9 +7,28 @@
 import type { Skeleton } from '../kinematics/skeleton.ts';
 import { add, scale, unit, type Vec3 } from '../kinematics/quat.ts';
 import type { HAnimSiteName } from '../../tables/hanim-joints.ts';
-import { BODY_PLACES, HEAD_RADIUS, PLACE_UNIT_ADA, type BodyPlaceRow } from '../../tables/body-places.ts';
-import { GLYPH_SIZES } from '../../tables/glyph-sizes.ts';
+import { BODY_PLACE_ROWS, HEAD_RADIUS, PLACE_UNIT_ADA, type BodyPlaceRow } from '../../tables/body-places.ts';
+import { GLYPH_SIZES_PACKED } from '../../tables/glyph-sizes.ts';
 import type { SignSymbol } from '../notation/types.ts';
+
+/** Symbol key without the S ('20500') → [width, height], FSW units, unpacked from 'KKKKKWWHH' entries. */
+const GLYPH_SIZES: ReadonlyMap<string, readonly [number, number]> = new Map(
+  GLYPH_SIZES_PACKED.flatMap((line) => line.split(' ')).map((e) => [e.slice(0, 5), [Number(e.slice(5, 7)), Number(e.slice(7, 9))]] as const),
+);
+
+/** The left twin of a place written on the signer's right (name, anchor and site r_ → l_, x negated). */
+const mirrored = (r: BodyPlaceRow): BodyPlaceRow => ({
+  ...r,
+  name: r.name.replace(/^r_/, 'l_'),
+  page: [-r.page[0], r.page[1]],
+  anchor: r.anchor.replace(/^r_/, 'l_') as HAnimSiteName,
+  ...(r.site ? { site: r.site.replace(/^r_/, 'l_') as HAnimSiteName } : {}),
+  offset: [-r.offset[0], r.offset[1], r.offset[2]],
+  normal: [-r.normal[0], r.normal[1], r.normal[2]],
+});
+
+/** Every place of tables/body-places.ts, left twins included. */
+const BODY_PLACES: readonly BodyPlaceRow[] = BODY_PLACE_ROWS.flatMap((r) => (r.mirror ? [r, mirrored(r)] : [r]));
 
 /** Glyph extents in FSW units for symbols the size table does not hold (the head circle, a typical
  * hand, anything else). */
