@@ -119,6 +119,7 @@ let wordsPart: Awaited<ReturnType<typeof later.words>> | undefined;
 const playback = new Playback(document, (frame) => {
   if (clip && avatar) {
     avatar.applyFrame(clip, frame);
+    stage?.follow(clip, frame); // the Front camera follows the signs (player/framing.ts)
     stage?.invalidate();
   }
   timeline.value = String(frame);
@@ -554,7 +555,7 @@ for (const button of document.querySelectorAll<HTMLButtonElement>('[data-export]
     if (format === 'video') {
       // Filmed frame by frame at the player's current view; the player shows its frame again after.
       const shownFrame = playback.frame;
-      const source = { canvas, frameRate: shown.frameRate, frameCount: shown.frameCount, showFrame: (f: number) => { body.applyFrame(shown, f); stage?.invalidate(); stage?.renderIfNeeded(); } };
+      const source = { canvas, frameRate: shown.frameRate, frameCount: shown.frameCount, showFrame: (f: number) => { body.applyFrame(shown, f); stage?.follow(shown, f); stage?.invalidate(); stage?.renderIfNeeded(); } };
       return void panel.run(exportName(glosses, 'webm'), 'video/webm', (progress, signal) => {
         checkClip(shown);
         playback.pause();

@@ -3,6 +3,9 @@
 import { Box3, Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Raycaster, Scene, SRGBColorSpace, Vector2, Vector3, WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Avatar } from '../avatar/binding.ts';
+import type { FbaClip } from '../mpeg4/clip.ts';
+import type { Skeleton } from '../kinematics/skeleton.ts';
+import { followShifts, type PresetView } from './framing.ts';
 
 export type CameraPreset = 'front' | 'side' | 'hands' | 'face';
 
@@ -10,10 +13,19 @@ const BACKGROUND = 0xdfe4ea;
 /** Metres of view kept above the head: with the thumb on the forehead (ASL "father") the fingertips
  * of an open hand stand 9 cm (ada) to 11 cm (ben) above the top of the head. */
 const ABOVE_HEAD = 0.12;
+/** The Front picture is at most this many mouth widths tall at the mouth: the mouth is then 41.6 px
+ * wide in a 640 px tall view (ada and ben) — over the 40 px (1/16 of the height) a viewer needs to
+ * read it, with 4 % to spare for the camera's slight angle and the face's own movement. 15 would
+ * give 42.4 px but cut the hands of 1 % more signs; 15.6, 40.8 px. Why it follows the signs: framing.ts. */
+const MOUTH_WIDTHS = 15.3;
+/** Metres of picture over the head in the Front view at rest (about 50 px of 640): the camera
+ * follows a sign that reaches higher (framing.ts), so this is headroom, not room for the hands. From
+ * 12 cm the camera moved (more than 2 cm) for 50 % of the dictionary's signs (ada; ben 33 %), from
+ * 5 cm for 21 % (ben 13 %), from 2 cm for 16 % (ben 11 %) with the head at the very edge. */
+const FRONT_HEADROOM = 0.05;
 // Scratch objects: per-frame code allocates nothing.
 const pointer = new Vector2();
 const raycaster = new Raycaster();
-const b = new Vector3();
 const projected = new Vector3();
 
 /** Thrown by createStage when the browser gives no WebGL context (or ?nowebgl=1 asks to act so). */
@@ -23,12 +35,15 @@ export interface Stage {
   readonly canvas: HTMLCanvasElement;
   setAvatar(avatar: Avatar | null): void;
   preset(name: CameraPreset): void;
+  /** Tells the stage which frame of which clip the avatar shows: the Front view follows the signs
+   * (src/player/framing.ts) until the viewer moves the camera; the other presets stay still. */
+  follow(clip: FbaClip | null, frame: number): void;
   /** Marks the picture stale; it is drawn at the next animation frame the tab is visible. */
   invalidate(): void;
   /** Draws now if stale and visible; returns whether it drew. Called from the app's frame loop. */
   renderIfNeeded(): boolean;
   /** Compiles the avatar's shaders with this stage's lights before it is shown (in parallel where
-   * the browser has KHR_parallel_shader_compile), so its first draw does not wait for them. */
+   * the browser has KHR_parallel_shader_compile, else at once), so its first draw need not. */
   compile(avatar: Avatar): Promise<void>;
   /** True when the client point (CSS px) hits the avatar's mesh. */
   hitsAvatar(clientX: number, clientY: number): boolean;
@@ -94,50 +109,31 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
   observer.observe(canvas);
   resize();
 
-  /** Rest-pose landmarks the presets frame (metres, humanoid frame: +y up, the avatar faces +z),
-   * taken once per avatar, so a preset picked mid-sign frames the same as at rest. */
-  let rest: { top: number; waist: number; chest: number; elbows: number; shoulders: number; chin: number; face: number } | null = null;
+  let rest: RestLandmarks | null = null;
+  /** The preset's camera as placed, and whether the Front view follows the signs from it. */
+  let base: PresetView | null = null;
+  let following = false;
+  /** Where follow() last put the camera: anywhere else, the viewer has moved it. */
+  const placed = new Vector3();
+  /** The Front view's shift per frame of each clip shown (metres), for the avatar it was made on. */
+  let shifts = new WeakMap<FbaClip, Float32Array>();
 
-  /** Puts the camera in front (or, `side`, to the signer's left) of the box x ∈ ±halfWidth,
-   * y ∈ [low, high] at depth z, so that the box just fills the view at this aspect. */
-  function frame(halfWidth: number, low: number, high: number, z: number, side = false) {
-    camera.fov = 30;
-    const half = Math.tan((camera.fov * Math.PI) / 360);
-    const centreY = (low + high) / 2;
-    const dist = Math.max((high - low) / 2 / half, halfWidth / (half * Math.max(camera.aspect, 0.3)));
-    b.set(0, centreY, z);
-    // Front: a little to the signer's left and 3 cm above the box's middle, so the hands in front of
-    // the body overlap it less than seen straight on. Side: from the signer's left.
-    if (side) camera.position.set(dist, centreY + 0.03, z);
-    else camera.position.set(0.08 * dist, centreY + 0.03, z + dist);
+  function aim(view: PresetView, up = 0) {
+    camera.fov = view.fov;
+    camera.position.set(view.position[0], view.position[1] + up, view.position[2]);
+    controls.target.set(view.target[0], view.target[1] + up, view.target[2]);
+    camera.updateProjectionMatrix();
+    controls.update();
+    placed.copy(camera.position);
+    dirty = true;
   }
 
   function place(name: CameraPreset) {
     current = name;
     if (!avatar || !rest) return;
-    const { top, waist, chest, elbows, shoulders, chin, face } = rest;
-    if (name === 'face') {
-      // The face as signers read it: from 5 cm under the chin (a hand at the chin or throat) to the
-      // top of the head, ears in, seen from in front of the nose — the mouth ~4–5 cm wide is about a
-      // fifth of the view's height.
-      frame(0.11, chin - 0.05, top + 0.01, face);
-    } else if (name === 'hands') {
-      // Closer, on the hands: from the lower chest (12 cm under the sternum) up to above the head, so
-      // that a sign made at the forehead, the eyes or the chin keeps the face, and the hand there, in
-      // the picture; hands at the waist leave it at the bottom.
-      frame(shoulders + 0.08, chest - 0.12, top + ABOVE_HEAD, 0.15);
-    } else if (name === 'front') {
-      // The signing space: from the top of the head to the waist, both elbows with room to move out
-      // (a signer's elbows leave the sides by about 15 cm), so the hands are large.
-      frame(elbows + 0.15, waist - 0.04, top + ABOVE_HEAD, 0.1);
-    } else {
-      // From the side the same heights; depth from behind the back to the hands' reach in front.
-      frame(0.35, waist - 0.04, top + ABOVE_HEAD, 0.2, true);
-    }
-    controls.target.copy(b);
-    camera.updateProjectionMatrix();
-    controls.update();
-    dirty = true;
+    base = presetView(name, rest, camera.aspect);
+    following = name === 'front';
+    aim(base);
   }
 
   return {
@@ -146,25 +142,32 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       if (avatar) scene.remove(avatar.scene);
       avatar = next;
       rest = null;
+      shifts = new WeakMap();
       if (avatar) {
         // The skinned mesh moves far from its rest bounds while signing: never cull it.
         avatar.scene.traverse((o) => (o.frustumCulled = false));
         scene.add(avatar.scene);
-        const at = (joint: string) => avatar!.jointPosition(joint);
-        rest = {
-          top: new Box3().setFromObject(avatar.scene, true).max.y, // the top of the head, hair included
-          waist: at('navel')[1],
-          chest: at('sternum')[1],
-          elbows: Math.max(Math.abs(at('l_elbow')[0]), Math.abs(at('r_elbow')[0])),
-          shoulders: Math.max(Math.abs(at('l_shoulder')[0]), Math.abs(at('r_shoulder')[0])),
-          chin: at('chin')[1],
-          face: at('nose_tip')[2] - 0.05,
-        };
+        rest = restLandmarks(avatar);
         place(current);
       }
       dirty = true;
     },
     preset: place,
+    follow(clip, frame) {
+      if (!following || !avatar || !rest || !base) return;
+      // The viewer turned, zoomed or panned (mouse, touch, keys): the camera stays where they put it.
+      if (camera.position.distanceToSquared(placed) > 1e-10) return void (following = false);
+      let up = 0;
+      if (clip) {
+        let perFrame = shifts.get(clip);
+        if (!perFrame) {
+          perFrame = frontFollow(clip, avatar.skeleton, rest, base);
+          shifts.set(clip, perFrame);
+        }
+        up = perFrame[Math.min(perFrame.length - 1, Math.max(0, Math.round(frame)))] ?? 0;
+      }
+      if (Math.abs(camera.position.y - (base.position[1] + up)) > 1e-6) aim(base, up);
+    },
     invalidate() {
       dirty = true;
     },
@@ -174,8 +177,11 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       renderer.render(scene, camera);
       return true;
     },
-    async compile(next) {
-      if (!contextLost) await renderer.compileAsync(next.scene, camera, scene);
+    compile(next) {
+      if (contextLost) return Promise.resolve();
+      // Without the extension compileAsync only polls the programs on timers: compile in order now.
+      if (!renderer.extensions.has('KHR_parallel_shader_compile')) return Promise.resolve(void renderer.compile(next.scene, camera, scene));
+      return renderer.compileAsync(next.scene, camera, scene).then(() => undefined);
     },
     hitsAvatar(clientX, clientY) {
       if (!avatar) return false;
@@ -195,6 +201,107 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
     },
   };
 }
+
+/** Rest-pose landmarks the presets frame (metres, humanoid frame: +y up, the avatar faces +z),
+ * taken once per avatar, so a preset picked mid-sign frames the same as at rest. */
+export interface RestLandmarks {
+  /** The top of the head, hair included. */
+  top: number;
+  waist: number;
+  chest: number;
+  /** The farther elbow's and shoulder's distance sideways from the midline. */
+  elbows: number;
+  shoulders: number;
+  chin: number;
+  /** Height of the forehead site (the middle of the forehead, over the eyebrows). */
+  forehead: number;
+  /** Depth of the face's plane (5 cm behind the nose tip). */
+  face: number;
+  /** The mouth at rest: the distance between its corner sites and their depth (m); absent on an
+   * avatar without those sites. */
+  mouth?: { width: number; z: number };
+}
+
+/** Reads the landmarks off an avatar in its rest pose. */
+export function restLandmarks(avatar: Avatar): RestLandmarks {
+  const at = (joint: string) => avatar.jointPosition(joint);
+  return {
+    top: new Box3().setFromObject(avatar.scene, true).max.y,
+    waist: at('navel')[1],
+    chest: at('sternum')[1],
+    elbows: Math.max(Math.abs(at('l_elbow')[0]), Math.abs(at('r_elbow')[0])),
+    shoulders: Math.max(Math.abs(at('l_shoulder')[0]), Math.abs(at('r_shoulder')[0])),
+    chin: at('chin')[1],
+    forehead: at('forehead')[1],
+    face: at('nose_tip')[2] - 0.05,
+    ...mouthOf(avatar),
+  };
+}
+
+function mouthOf(avatar: Avatar): { mouth?: { width: number; z: number } } {
+  try {
+    const l = avatar.jointPosition('l_mouth_corner');
+    const r = avatar.jointPosition('r_mouth_corner');
+    return { mouth: { width: Math.hypot(l[0] - r[0], l[1] - r[1], l[2] - r[2]), z: (l[2] + r[2]) / 2 } };
+  } catch {
+    return {}; // a foreign avatar without the mouth-corner sites
+  }
+}
+
+const FOV = 30;
+
+/** Puts the camera in front (or, `side`, to the signer's left) of the box x ∈ ±halfWidth,
+ * y ∈ [low, high] at depth z, so that the box just fills the view at this aspect (width / height). */
+export function frame(aspect: number, halfWidth: number, low: number, high: number, z: number, side = false): PresetView {
+  const half = Math.tan((FOV * Math.PI) / 360);
+  const centreY = (low + high) / 2;
+  const dist = Math.max((high - low) / 2 / half, halfWidth / (half * Math.max(aspect, 0.3)));
+  // Front: a little to the signer's left and 3 cm above the box's middle, so the hands in front of
+  // the body overlap it less than seen straight on. Side: from the signer's left.
+  const position: [number, number, number] = side ? [dist, centreY + 0.03, z] : [0.08 * dist, centreY + 0.03, z + dist];
+  return { fov: FOV, position, target: [0, centreY, z] };
+}
+
+/** The Front view's vertical shift per frame of a clip (metres, followShifts), keeping the face in
+ * the picture, from the forehead (the eyebrows, which carry grammar) to the chin, at its depth. For
+ * signs made low only the top of the hair may leave the picture: keeping it too would leave the
+ * hands of some 14 % of signs cut instead of 3 % (ada; ben 7 % instead of 2 %; every 10th sign of
+ * the dictionary, 15 mouth widths, scripts/hand-extents.ts). */
+export function frontFollow(clip: FbaClip, skeleton: Skeleton, rest: RestLandmarks, view: PresetView): Float32Array {
+  return followShifts(clip, skeleton, view, [0, rest.forehead, rest.face, 0, rest.chin, rest.face]);
+}
+
+/** The camera of a preset for an avatar's rest landmarks at a view's aspect (width / height). */
+export function presetView(name: CameraPreset, rest: RestLandmarks, aspect: number): PresetView {
+  const { top, waist, chest, elbows, shoulders, chin, face, mouth } = rest;
+  if (name === 'face') {
+    // The face as signers read it: from 5 cm under the chin (a hand at the chin or throat) to the
+    // top of the head, ears in, seen from in front of the nose — the mouth ~4–5 cm wide is about a
+    // fifth of the view's height.
+    return frame(aspect, 0.11, chin - 0.05, top + 0.01, face);
+  }
+  if (name === 'hands') {
+    // Closer, on the hands: from just under the sternum (2 cm) up to above the head, so that a sign
+    // made at the forehead, the eyes or the chin keeps the face, and the hand there, in the picture
+    // (0.56 m tall on ada, 0.55 m on ben: the hands a fifth larger than in Front); hands at the
+    // stomach leave it at the bottom.
+    return frame(aspect, shoulders + 0.08, chest - 0.02, top + ABOVE_HEAD, 0.15);
+  }
+  if (name === 'front') {
+    // The signing space, both elbows with room to move out (a signer's elbows leave the sides by
+    // about 15 cm), so the hands are large; from FRONT_HEADROOM over the head down towards the
+    // waist, but never taller than MOUTH_WIDTHS mouths at the mouth's depth (ada 0.66 m, from 1.70 m
+    // down to 1.04 m, the navel being at 1.00 m; ben 0.71 m, 1.86 → 1.15 m, navel 1.13 m), so the
+    // mouth can be read. While signing, the camera follows the signs (framing.ts).
+    const high = top + FRONT_HEADROOM;
+    const low = mouth ? Math.max(waist - 0.04, high - MOUTH_WIDTHS * mouth.width) : waist - 0.04;
+    return frame(aspect, elbows + 0.15, low, high, mouth?.z ?? 0.1);
+  }
+  // From the side the same heights; depth from behind the back to the hands' reach in front.
+  return frame(aspect, 0.35, waist - 0.04, top + ABOVE_HEAD, 0.2, true);
+}
+
+export type { PresetView };
 
 /** Sky/ground hemisphere for soft ambient, a warm key light from the upper right front and a weaker
  * fill from the left, so the hands read against the body. Shared by the app and the test harness. */

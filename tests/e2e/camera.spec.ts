@@ -1,9 +1,10 @@
 import { expect, test, type Page } from '@playwright/test';
 import { warmUpApp } from './warm-up.ts';
 
-// What the viewer frames. The front preset frames the signing space — the top of the head to the
-// waist, both elbows — so the hands are large; the hands preset comes closer and keeps the face in
-// the picture for signs made at the head. Points of the avatar are projected into the view by the
+// What the viewer frames. The front preset frames the signing space — the head, both elbows and the
+// signing hands — so the hands are large, at a size that keeps the mouth readable (face.spec.ts): it
+// follows the signs up and down (src/player/framing.ts), so the navel is at or under the bottom edge;
+// the hands preset comes closer and keeps the face in the picture for signs made at the head. Points of the avatar are projected into the view by the
 // app's own camera (window.__app.project); the top of the head, which is no joint, is read off the
 // picture (the first row of the view that is not background).
 //
@@ -99,7 +100,7 @@ async function figureRows(page: Page): Promise<{ top: number; bottom: number; he
 test.beforeAll(({ browser }) => warmUpApp(browser));
 
 for (const who of ['ada', 'ben'] as const) {
-  test(`${who}, front: the top of the head to the waist and both elbows fill the view; the hands are large`, async ({ page }) => {
+  test(`${who}, front: the head, both elbows and the hands fill the view, down to about the navel; the hands are large`, async ({ page }) => {
     await open(page, WIDE);
     if (who === 'ben') {
       const before = await page.evaluate(() => window.__app.playback.clip);
@@ -107,7 +108,7 @@ for (const who of ['ada', 'ben'] as const) {
       await expect.poll(() => page.evaluate((b) => window.__app.playback.clip !== b && window.__app.jointPosition('r_wrist') !== null, before), { timeout: 30_000 }).toBe(true);
     }
     const span = await page.evaluate(() => window.__app.playback.clip!.spans[0]!);
-    const names = ['forehead', 'chin', 'navel', 'l_elbow', 'r_elbow', ...handPoints('l'), ...handPoints('r')];
+    const names = ['forehead', 'chin', 'l_elbow', 'r_elbow', ...handPoints('l'), ...handPoints('r')];
     const frames = [span.start, Math.floor((span.start + span.end) / 2), span.end - 1];
     const spans: number[] = [];
     for (const [i, frame] of frames.entries()) {
@@ -125,8 +126,8 @@ for (const who of ['ada', 'ben'] as const) {
     expect(rows.top).toBeGreaterThan(2);
     // Above it only the room a hand at the forehead needs (ABOVE_HEAD, 12 cm in stage.ts).
     expect(rows.top).toBeLessThan(0.16 * v.height);
-    // The waist is near the bottom: the view does not waste half its height on the legs.
-    expect(v.at.navel![1]).toBeGreaterThan(0.8 * v.height);
+    // The navel is near or under the bottom: the view spends no height on the legs.
+    expect(v.at.navel![1]).toBeGreaterThan(0.9 * v.height);
     for (const s of spans) expect(s).toBeGreaterThan(HAND_SPAN * v.height);
   });
 }

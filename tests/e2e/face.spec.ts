@@ -6,8 +6,8 @@ import { warmUpApp } from './warm-up.ts';
 // face symbols (one per part: eyebrows, eyes, gaze, cheeks, nose, mouth, teeth, tongue, breath, head
 // tilt/turn/nod) the Face camera shows the sign at its strongest frame and at rest; the picture must
 // change in that part's region of the image (not only a FAP value). A mouthed Greek gloss moves the
-// lips. The mouth's width as drawn is measured in the Face view and in the default signing view (Front)
-// at 640 px tall. A contact sheet of the faces goes to test-results/screens/face-symbols.png.
+// lips. The mouth's width as drawn (its corner sites projected by the app's camera) is at least 40 px
+// in a 640 px tall view in the Face, Hands and default signing (Front) views, on both avatars. A contact sheet of the faces goes to test-results/screens/face-symbols.png.
 
 test.use({ viewport: { width: 1280, height: 1000 } });
 const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
@@ -216,29 +216,53 @@ test('mouthing: off for ASL and its dictionary not loaded; turned on, the glosse
   }
 });
 
-test('the mouth is large enough to read: ≥ 40 px wide in the Face and Hands views of a 640 px tall view (Front measured)', async ({ page }) => {
-  await open(page, '');
-  // A 640 px tall view (4:3), as on a laptop.
-  await page.evaluate(() => {
-    const v = document.querySelector<HTMLCanvasElement>('#view')!;
-    v.style.height = '640px';
-    v.style.width = '853px';
-  });
-  await page.clock.runFor(100);
-  const widths: Record<string, number> = {};
-  for (const preset of ['Front', 'Hands', 'Face'] as const) {
-    await page.getByRole('button', { name: preset, exact: true }).click();
+// Signs for the signing view: ASL "father" (the thumb of the open hand on the forehead, fingertips
+// above the head) and a flat hand drawn low under the head circle, in front of the stomach
+// (tests/unit/interpret/places.test.ts reads that height as the stomach).
+const FATHER = 'AS14c20S20600S30007M539x518S30007482x483S14c20516x468S20600491x471';
+const STOMACH = 'M560x620S2ff00482x483S15a00493x551';
+const RIGHT_HAND = ['r_wrist', ...['thumb', 'index', 'middle', 'ring', 'pinky'].map((f) => `r_${f}_distal_tip`)];
+
+for (const who of ['ada', 'ben'] as const) {
+  test(`${who}: the mouth is large enough to read, ≥ 40 px wide in a 640 px tall view — in the Front signing view with signs at the forehead and the stomach, and in Hands and Face`, async ({ page }) => {
+    await open(page, '');
+    if (who === 'ben') {
+      const before = await page.evaluate(() => window.__app.playback.clip);
+      await page.getByRole('combobox', { name: 'Avatar' }).selectOption('ben');
+      await expect.poll(() => page.evaluate((b) => window.__app.playback.clip !== b && window.__app.jointPosition('mouth') !== null, before), { timeout: 30_000 }).toBe(true);
+    }
+    // A 640 px tall view (4:3), as on a laptop.
+    await page.evaluate(() => {
+      const v = document.querySelector<HTMLCanvasElement>('#view')!;
+      v.style.height = '640px';
+      v.style.width = '853px';
+    });
     await page.clock.runFor(100);
-    const h = await page.evaluate(() => document.querySelector<HTMLCanvasElement>('#view')!.clientHeight);
-    expect(h).toBe(640);
-    widths[preset] = Math.round(await mouthWidth(page));
-    if (preset === 'Face') await page.locator('.stage').screenshot({ path: 'test-results/screens/camera-face.png' });
-  }
-  console.log(`mouth width in a 640 px tall view (px): ${JSON.stringify(widths)}`);
-  // Face and Hands keep the mouth readable. Front frames the whole signing space (head top + 8 cm to
-  // the waist, 0.76 m on ada, 0.82 m on ben): a 4.3 cm mouth is then about 36 px of 640 — under 40,
-  // and only a taller-than-waist crop could change that (not done: the front view must show hands at
-  // the waist). Its number is printed, not asserted.
-  expect(widths.Face).toBeGreaterThanOrEqual(40);
-  expect(widths.Hands).toBeGreaterThanOrEqual(40);
-});
+    const widths: Record<string, number> = {};
+    for (const preset of ['Front', 'Hands', 'Face'] as const) {
+      await page.getByRole('button', { name: preset, exact: true }).click();
+      await page.clock.runFor(100);
+      expect(await page.evaluate(() => document.querySelector<HTMLCanvasElement>('#view')!.clientHeight)).toBe(640);
+      widths[preset] = await mouthWidth(page);
+      if (preset === 'Face') await page.locator('.stage').screenshot({ path: `test-results/screens/camera-face-${who}.png` });
+    }
+    // The default signing view follows the signs (src/player/framing.ts): the sign at the forehead
+    // (its touch, the last frame) and the one at the stomach (its middle) keep the mouth readable
+    // and the hand, the face from the forehead to the chin in the picture.
+    await page.getByRole('button', { name: 'Front', exact: true }).click();
+    const outside: string[] = [];
+    for (const [name, fsw] of [['forehead', FATHER], ['stomach', STOMACH]] as const) {
+      await sign(page, fsw);
+      const span = await page.evaluate(() => window.__app.playback.clip!.spans[0]!);
+      await show(page, name === 'forehead' ? span.end - 1 : Math.floor((span.start + span.end) / 2));
+      widths[`Front, sign at the ${name}`] = await mouthWidth(page);
+      const at = await project(page, [...RIGHT_HAND, 'forehead', 'chin']);
+      for (const [n, [x, y]] of Object.entries(at)) if (x < 0 || y < 0 || x > 853 || y > 640) outside.push(`${name}: ${n} at ${x.toFixed(0)},${y.toFixed(0)}`);
+      await page.locator('.stage').screenshot({ path: `test-results/screens/front-640-${name}-${who}.png` });
+    }
+    console.log(`${who}: mouth width in a 640 px tall view (px): ${JSON.stringify(Object.fromEntries(Object.entries(widths).map(([k, w]) => [k, Math.round(w * 10) / 10])))}`);
+    // The Front view as it was (12 cm over the head to the waist) drew ada's mouth 34 px wide and ben's 37.
+    for (const [view, w] of Object.entries(widths)) expect(w, view).toBeGreaterThanOrEqual(40);
+    expect(outside).toEqual([]);
+  });
+}
