@@ -221,20 +221,24 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
         // Before the touch the movement arrives at it: the path ends on the contact.
         else target = add(surface, sub(progress.offset, progress.endOffset));
       }
+      // The depth is tried on the hand's first frame, whose own solve (no swivel yet) is then the
+      // one made at the depth chosen.
+      let atDepth: ArmSolution | undefined;
       if (!contact && track.depth === undefined) {
         let best = Infinity;
         for (const d of DEPTHS) {
-          const strain = solveArm(chain, pose, effector, add(target, [0, 0, d]), hand).strain;
-          if (strain < best - 0.05) {
-            best = strain;
+          const tried = solveArm(chain, pose, effector, add(target, [0, 0, d]), hand);
+          if (tried.strain < best - 0.05) {
+            best = tried.strain;
             track.depth = d;
+            atDepth = tried;
           }
         }
       }
       if (!contact) target = add(target, [0, 0, track.depth ?? 0]);
       const key = [...target, ...hand, ...effector, ...pose.rotation[chain.parent]!];
       const same = track.last && track.last.key.every((v, i) => Math.abs(v - key[i]!) < 1e-9);
-      let solution = same ? track.last!.solution : solveArm(chain, pose, effector, target, hand, track.swivel);
+      let solution = same ? track.last!.solution : ((track.swivel === undefined ? atDepth : undefined) ?? solveArm(chain, pose, effector, target, hand, track.swivel));
       if (contact && progress.contact === 0 && solution.miss > MISS_ALLOWED / 2 && !same) {
         // Touching: the elbow may swing further than a frame's step to reach the place.
         const wide = solveArm(chain, pose, effector, target, hand);
