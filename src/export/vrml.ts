@@ -187,6 +187,9 @@ interface Keyed {
   /** DEF names of its Coordinate and CoordinateInterpolator. */
   coord: string;
   name: string;
+  /** Per vertex (compact order), 1 where it is skinned; a seam piece's other vertices stay where the
+   * joint carries them, exactly as in the rigid triangles they share (null: all skinned). */
+  skinned: Uint8Array | null;
 }
 
 /** The joint a set of triangles moves with: the largest skin weight summed over their corners. */
@@ -205,10 +208,11 @@ function dominantJoint(part: MeshPart, triangles: Iterable<number>, jointCount: 
 
 /** A seam vertex is keyed in a segment when, at some frame, linear blend skinning puts it more than
  * this far from where the segment's rigid joint would carry it, metres. A vertex left rigid in two
- * segments is then within 2 × 0.35 mm of itself across the seam (plus the 0.1 mm grid of the
- * points), under the 1 mm a seam may open; blends that move a vertex less (skin weights spread along
- * a bone, joints that barely turn) add nothing to the file. */
-export const SEAM_EPSILON = 0.00035;
+ * segments is then within 2 × 0.2 mm of itself across the seam (plus the 0.1 mm grid of the points);
+ * blends that move a vertex less (skin weights spread along a bone, joints that barely turn) add
+ * nothing to the file. Measured on the sentence of bench/export-size.ts: 0.35 mm writes 1 % less,
+ * 0.1 mm 9 % more. */
+export const SEAM_EPSILON = 0.0002;
 
 /**
  * Where vertex v of a part (default-pose position p, metres, morphs already added) is at the frame of
@@ -239,7 +243,7 @@ function skinnedInSegment(part: MeshPart, v: number, p: ArrayLike<number>, trans
 /** How far the seam points may stray from their skinned place between the keys the file keeps,
  * metres: linear interpolation of the kept keys reproduces every frame within it (with
  * SEAM_EPSILON and the 0.1 mm grid still under the 1 mm a seam may open). */
-export const SEAM_TOLERANCE = 0.0003;
+export const SEAM_TOLERANCE = 0.00025;
 
 /** Longest run of frames between two kept seam keys (bounds the work per frame: 64 frames, 2.6 s at 25 fps). */
 const MAX_KEY_SPAN = 64;
@@ -298,7 +302,8 @@ function keyedPositionsAt(piece: Keyed, track: PoseTrack, f: number, transforms:
   for (let i = 0; i < piece.vertices.length; i++) {
     const v = piece.vertices[i]!;
     const p = source ? source.subarray(i * 3, i * 3 + 3) : piece.part.positions.subarray(v * 3, v * 3 + 3);
-    skinnedInSegment(piece.part, v, p, transforms, piece.joint, out, i * 3);
+    if (!piece.skinned || piece.skinned[i]) skinnedInSegment(piece.part, v, p, transforms, piece.joint, out, i * 3);
+    else out.set(p, i * 3);
   }
   return out;
 }
@@ -329,7 +334,7 @@ function points(values: ArrayLike<number>, vertices: readonly number[], digits: 
 }
 
 /** A piece as a Shape; a keyed piece's points are given (its vertices at the first frame, in compact order). */
-function shape(piece: Piece, coordDef: string | null, keyedPoints: Float32Array | null): string {
+function shape(piece: Piece, coordDef: string | null, keyedPoints: Float32Array | null, faceNormals: boolean): string {
   const { part, triangles } = piece;
   const { vertices, index } = compact(part, triangles);
   const faces = triangles.map((t) => `${index.get(part.indices[t * 3]!)} ${index.get(part.indices[t * 3 + 1]!)} ${index.get(part.indices[t * 3 + 2]!)} -1`).join(' ');
@@ -337,9 +342,11 @@ function shape(piece: Piece, coordDef: string | null, keyedPoints: Float32Array 
   const transparency = part.opacity < 1 ? ` transparency ${num(1 - part.opacity, DIR)}` : '';
   const point = keyedPoints ? points(keyedPoints, vertices.map((_, i) => i), POS) : points(part.positions, vertices, POS);
   const coord = `coord ${coordDef ? `DEF ${coordDef} ` : ''}Coordinate { point [ ${point} ] }`;
-  // A keyed piece's normals would stay those of the default pose (a bent seam's would turn with the
-  // segment, not with the skin): let the browser recompute them from the moving points.
-  const normal = part.normals && piece.keyed < 0 ? ` normal Normal { vector [ ${points(part.normals, vertices, DIR)} ] }` : '';
+  // A face piece's normals would stay those of the neutral face: the browser recomputes them from the
+  // moving points. Seam pieces keep the mesh's normals, turning with their segment: where they meet
+  // the rigid triangles of their segment the shading stays continuous (normals recomputed per shape
+  // would show each keyed patch's outline).
+  const normal = part.normals && !faceNormals ? ` normal Normal { vector [ ${points(part.normals, vertices, DIR)} ] }` : '';
   // Vertex colours (skin tones, eyes) replace the material's diffuse colour, as VRML97 specifies.
   const color = part.colors ? ` color Color { color [ ${points(part.colors.map(srgb), vertices, DIR)} ] }` : '';
   return `Shape { appearance Appearance { material Material { diffuseColor ${num(r, DIR)} ${num(g, DIR)} ${num(b, DIR)}${transparency} } } geometry IndexedFaceSet { solid FALSE creaseAngle 1.2 ${coord}${normal}${color} coordIndex [ ${faces} ] } }`;
@@ -433,27 +440,32 @@ export function exportVrml(clip: FbaClip, avatar: AvatarLike, options: VrmlOptio
   // Per joint, its pieces: rigid triangles as they are, seam and face triangles keyed.
   const pieces: Piece[][] = skeleton.joints.map(() => []);
   const keyed: Keyed[] = [];
-  const addKeyed = (part: MeshPart, triangles: number[], joint: number, face: boolean) => {
+  const addKeyed = (part: MeshPart, triangles: number[], joint: number, skinnedVertex: ((v: number) => boolean) | null) => {
     const k = keyed.length;
+    const face = !skinnedVertex;
     const n = keyed.filter((x) => x.face === face).length;
     const kind = face ? 'face' : 'seam';
-    keyed.push({ part, vertices: compact(part, triangles).vertices, joint, face, coord: `${kind}_coord_${n}`, name: `${kind}_${n}` });
+    const { vertices } = compact(part, triangles);
+    const skinned = skinnedVertex ? Uint8Array.from(vertices, (v) => (skinnedVertex(v) ? 1 : 0)) : null;
+    keyed.push({ part, vertices, joint, face, coord: `${kind}_coord_${n}`, name: `${kind}_${n}`, skinned });
     pieces[joint]!.push({ part, triangles, keyed: k });
   };
   for (const { part, faceTriangles, jointOf, candidates, moves: keyedCandidate } of split) {
+    /** Whether vertex v is keyed in joint s's segment. */
+    const keyedIn = (v: number, s: number) => keyedCandidate[candidates.get(v * J + s) ?? -1] === 1;
     const rigid = new Map<number, number[]>();
     const seam = new Map<number, number[]>();
     jointOf.forEach((s, t) => {
       if (s < 0) return;
-      const moves = [0, 1, 2].some((c) => keyedCandidate[candidates.get(part.indices[t * 3 + c]! * J + s) ?? -1] === 1);
+      const moves = [0, 1, 2].some((c) => keyedIn(part.indices[t * 3 + c]!, s));
       const byJoint = moves ? seam : rigid;
       let list = byJoint.get(s);
       if (!list) byJoint.set(s, (list = []));
       list.push(t);
     });
     for (const [j, triangles] of rigid) pieces[j]!.push({ part, triangles, keyed: -1 });
-    for (const [j, triangles] of seam) addKeyed(part, triangles, j, false);
-    if (faceTriangles.length) addKeyed(part, faceTriangles, dominantJoint(part, faceTriangles, J, scratch), true);
+    for (const [j, triangles] of seam) addKeyed(part, triangles, j, (v) => keyedIn(v, j));
+    if (faceTriangles.length) addKeyed(part, faceTriangles, dominantJoint(part, faceTriangles, J, scratch), null);
     tick(++done);
   }
 
@@ -483,7 +495,7 @@ export function exportVrml(clip: FbaClip, avatar: AvatarLike, options: VrmlOptio
       out.push(`${indent}    DEF ${def(segment)} Segment {\n${indent}      name "${segment}"\n${indent}      children [\n`);
       for (const piece of list) {
         const k = piece.keyed >= 0 ? keyed[piece.keyed]! : null;
-        out.push(`${indent}        ${shape(piece, k?.coord ?? null, k ? keyedPositionsAt(k, track, 0, firstTransforms, new Float32Array(k.vertices.length * 3)) : null)}\n`);
+        out.push(`${indent}        ${shape(piece, k?.coord ?? null, k ? keyedPositionsAt(k, track, 0, firstTransforms, new Float32Array(k.vertices.length * 3)) : null, k?.face ?? false)}\n`);
       }
       out.push(`${indent}      ]\n${indent}    }\n`);
     }

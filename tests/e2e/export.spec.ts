@@ -71,6 +71,99 @@ for (const [format, title] of [['vrml', 'VRML97'], ['x3d', 'X3D (HAnimHumanoid w
   });
 });
 
+// The seams of the VRML97 split at a bent pose, in x_ite: ASL sorry (fist: fingers closed, rubbing the
+// chest: elbow bent), made in Node by the same exporter the page uses.
+test.describe('VRML97 seams in x_ite', () => {
+  test.setTimeout(240_000);
+  const SORRY = 'M518x530S1f700494x500S21100484x492'; // as in harness/vrml-seams-node.ts
+
+  /** The sign exported in Node (tests/e2e/harness/vrml-seams-node.ts, run by tsx). */
+  async function nodeExport(seams: 'keyed' | 'rigid'): Promise<{ wrl: string; bent: number; last: number; wrist: number[]; elbowAngle: number }> {
+    const { execFileSync } = await import('node:child_process');
+    return JSON.parse(execFileSync('npx', ['tsx', 'tests/e2e/harness/vrml-seams-node.ts', seams], { maxBuffer: 256 * 1024 * 1024, encoding: 'utf8' }));
+  }
+
+  /** A CoordinateInterpolator's value at fraction t, linear between keys (VRML97). */
+  function coordinatesAt(wrl: string, name: string, t: number): number[] {
+    const m = new RegExp(`DEF ${name} CoordinateInterpolator \\{ key \\[ ([^\\]]*) \\] keyValue \\[ ([^\\]]*) \\]`).exec(wrl)!;
+    const key = m[1]!.trim().split(/\s+/).map(Number);
+    const all = m[2]!.trim().split(/[\s,]+/).map(Number);
+    const n = all.length / key.length;
+    let i = 0;
+    while (i < key.length - 2 && key[i + 1]! < t) i++;
+    const u = key.length < 2 ? 0 : Math.min(1, Math.max(0, (t - key[i]!) / (key[i + 1]! - key[i]!)));
+    return Array.from({ length: n }, (_, k) => all[i * n + k]! + (all[Math.min(i + 1, key.length - 1) * n + k]! - all[i * n + k]!) * u);
+  }
+
+  /** Loads a world made in Node into the page's x_ite (with a close-up Viewpoint on the right wrist). */
+  async function show(page: Page, wrl: string, wrist: number[]) {
+    // In front of the wrist, and from the avatar's right side looking at the elbow (turned −90° about y).
+    const closeup = `DEF seam_closeup Viewpoint { description "right hand" position ${wrist[0]} ${wrist[1]} ${wrist[2]! + 0.25} }\n` +
+      `DEF seam_side Viewpoint { description "right arm from the side" position ${wrist[0]! - 0.55} ${wrist[1]! + 0.05} ${wrist[2]! - 0.05} orientation 0 1 0 -1.5708 }\n`;
+    await page.evaluate(async (text) => {
+      const browser = (window as unknown as { X3D: { getBrowser(s: string): { createX3DFromString(t: string): Promise<unknown>; replaceWorld(s: unknown): Promise<void> } } }).X3D.getBrowser('#world');
+      await browser.replaceWorld(await browser.createX3DFromString(text));
+    }, wrl + closeup);
+  }
+
+  /** Sets every interpolator of a world to fraction t and lets x_ite route the values (two frames). */
+  const setFraction = (page: Page, wrl: string, t: number) => page.evaluate(async ([names, fraction]) => {
+    const scene = (window as unknown as { X3D: { getBrowser(s: string): { currentScene: { getNamedNode(n: string): Record<string, unknown> } } } }).X3D.getBrowser('#world').currentScene;
+    for (const n of names as string[]) scene.getNamedNode(n).set_fraction = fraction;
+    for (let i = 0; i < 2; i++) await new Promise((r) => requestAnimationFrame(r));
+  }, [[...wrl.matchAll(/DEF (\w+) \w+Interpolator/g)].map((m) => m[1]!), t] as const);
+
+  const view = (page: Page, name: string | null) => page.evaluate((n) => {
+    const scene = (window as unknown as { X3D: { getBrowser(s: string): { currentScene: { getNamedNode(n: string): Record<string, unknown> } } } }).X3D.getBrowser('#world').currentScene;
+    if (n) scene.getNamedNode(n).set_bind = true;
+  }, name);
+
+  test('at the most bent frame a seam point x_ite holds is where Node keyed it; screenshots of the bent arm, keyed and rigid', async ({ page }) => {
+    const keyed = await nodeExport('keyed');
+    expect(keyed.elbowAngle).toBeGreaterThan(60 * DEG);
+    await open(page, `?format=vrml&fsw=${encodeURIComponent(SORRY)}`);
+    // The page made the same file from the same sign.
+    expect(await page.evaluate(() => window.x3dHarness.size)).toBe(keyed.wrl.length);
+    await show(page, keyed.wrl, keyed.wrist);
+    const t = keyed.bent / keyed.last;
+    await setFraction(page, keyed.wrl, t);
+    // The seam point that moves most between the first frame and this one.
+    let best = { name: '', coord: '', index: -1, moved: 0, expected: [] as number[] };
+    for (const m of keyed.wrl.matchAll(/DEF (seam_(\d+)) CoordinateInterpolator/g)) {
+      const at = coordinatesAt(keyed.wrl, m[1]!, t);
+      const start = coordinatesAt(keyed.wrl, m[1]!, 0);
+      for (let i = 0; i < at.length; i += 3) {
+        const moved = Math.hypot(at[i]! - start[i]!, at[i + 1]! - start[i + 1]!, at[i + 2]! - start[i + 2]!);
+        if (moved > best.moved) best = { name: m[1]!, coord: `seam_coord_${m[2]}`, index: i / 3, moved, expected: at.slice(i, i + 3) };
+      }
+    }
+    expect(best.moved, 'a seam point moves in its segment').toBeGreaterThan(0.005);
+    const read = await page.evaluate(([coord, index]) => {
+      const scene = (window as unknown as { X3D: { getBrowser(s: string): { currentScene: { getNamedNode(n: string): { point: { x: number; y: number; z: number }[] } } } } }).X3D.getBrowser('#world').currentScene;
+      const p = scene.getNamedNode(coord as string).point[index as number]!;
+      return [p.x, p.y, p.z];
+    }, [best.coord, best.index] as const);
+    for (let k = 0; k < 3; k++) expect(Math.abs(read[k]! - best.expected[k]!), `${best.coord}[${best.index}] axis ${k} at frame ${keyed.bent}`).toBeLessThan(1e-5);
+    await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent.png' });
+    await view(page, 'seam_closeup');
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent-closeup.png' });
+    await view(page, 'seam_side');
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent-side.png' });
+    // The same pose with rigid segments, for comparison (its seams open at the elbow, wrist, knuckles).
+    const rigid = await nodeExport('rigid');
+    await show(page, rigid.wrl, rigid.wrist);
+    await setFraction(page, rigid.wrl, rigid.bent / rigid.last);
+    await view(page, 'seam_closeup');
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent-closeup-rigid.png' });
+    await view(page, 'seam_side');
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent-side-rigid.png' });
+  });
+});
+
 declare global {
   interface Window {
     x3dHarness: {

@@ -3,7 +3,8 @@
 // (joint transforms down the chain × the shape's points, keyed points where an interpolator sets them)
 // and compared with the avatar's skinned mesh posed by linear blend skinning of the same joint
 // rotations. A seam edge is an edge of the avatar's mesh whose two triangles went to different
-// segments: its two copies must stay together as the elbow, wrist, fingers and neck bend.
+// shapes (different segments, or a segment's rigid and keyed triangles): its two copies must stay
+// together as the elbow, wrist, fingers and neck bend.
 import { describe, expect, it } from 'vitest';
 import { avatarData, type AvatarData } from '../../../src/export/avatar-data.ts';
 import { exportVrml } from '../../../src/export/vrml.ts';
@@ -170,7 +171,7 @@ function seamGaps(wrl: string, data: AvatarData, frames: number): SeamReport {
         const key = a < b ? `${a} ${b}` : `${b} ${a}`;
         const other = edges.get(key);
         if (other === undefined) edges.set(key, t);
-        else if (shapes[pairs[p]![other]!.shape]!.joint !== shapes[pairs[p]![t]!.shape]!.joint) seams.push({ part: p, a, b, t1: other, t2: t });
+        else if (pairs[p]![other]!.shape !== pairs[p]![t]!.shape) seams.push({ part: p, a, b, t1: other, t2: t });
       }
     }
   });
@@ -230,11 +231,11 @@ describe.each(AVATARS)('VRML seams of %s while signing sorry, yes, no, thank you
     expect(rigid.seamEdges).toBeGreaterThan(100);
     // Without the seam track, bent joints tear the mesh open (the cases the fix is for).
     expect(rigid.gap).toBeGreaterThan(0.01);
-    // With it, at the clip's frames: a vertex left rigid is within SEAM_EPSILON (0.35 mm) of the skin,
-    // a keyed one within SEAM_TOLERANCE (0.3 mm) between its kept keys, and the points sit on a 0.1 mm
-    // grid (≤ 0.09 mm each): two copies ≤ 0.87 mm apart. Halfway between frames the browser turns the
-    // joints along the great arc but moves keyed points in a straight line, adding a little more:
-    // every sample of both avatars stays under 1 mm (0.77 mm measured).
+    // With it, at the clip's frames: a vertex left rigid is within SEAM_EPSILON (0.2 mm) of the skin,
+    // a keyed one within SEAM_TOLERANCE (0.25 mm) between its kept keys, and the points sit on a
+    // 0.1 mm grid (≤ 0.09 mm each): two copies ≤ 0.63 mm apart. Halfway between frames the browser
+    // turns the joints along the great arc but moves keyed points in a straight line, adding a little
+    // more where a joint turns fast: every sample of both avatars stays under 1 mm (0.77 mm measured).
     expect(keyed.gap, keyed.at).toBeLessThan(0.001);
     expect(keyed.fromSkin).toBeLessThan(0.001);
     expect(keyed.surface).toBeLessThan(0.001);
