@@ -2,7 +2,7 @@
 // with the hand turned as the notation asks. Analytic two-bone solution (shoulder, elbow hinge) with
 // the elbow's swivel chosen among natural positions so the wrist stays within its range; the wrist
 // takes the remaining turn. The paper names contact as its main open problem; this closes it.
-import { JOINT_BAPS, decompose } from '../kinematics/bap-rotation.ts';
+import { JOINT_BAPS, decomposeY } from '../kinematics/bap-rotation.ts';
 import { IDENTITY, add, angleBetween, axisAngle, conjugate, cross, dot, fromBasis, mul, rotate, scale, sub, unit, type Quat, type Vec3 } from '../kinematics/quat.ts';
 import type { Pose, Skeleton } from '../kinematics/skeleton.ts';
 import type { HandSide } from '../interpret/plan.ts';
@@ -164,7 +164,7 @@ function solveWrist(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget
     const shoulder = mul(inverseParent, armWorld);
     const forearm = limitedForearm(chain, wanted);
     // Humeral rotation past about 70° either way is a strain too.
-    const humeral = decompose(shoulder).y;
+    const humeral = decomposeY(shoulder);
     const jump = previous === undefined ? 0 : 2 * (swivel - previous) ** 2;
     const elbow = mul(bend, forearm.roll);
     // The turn the limits leave undone, measured on the whole hand (radians).

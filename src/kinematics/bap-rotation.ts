@@ -61,14 +61,18 @@ export function jointRotation(row: ArrayLike<number>, offset: number, baps: Join
  */
 export function decompose(q: Readonly<Quat>): { x: number; y: number; z: number } {
   const x = q[0], y = q[1], z = q[2], w = q[3];
-  // Rotation matrix entries needed: R00, R01, R02, R11, R21.
-  const r00 = 1 - 2 * (y * y + z * z);
+  // Rotation matrix entries needed: R01, R11, R21 (and R00, R02 in decomposeY).
   const r01 = 2 * (x * y - z * w);
-  const r02 = 2 * (x * z + y * w);
   const r11 = 1 - 2 * (x * x + z * z);
   const r21 = 2 * (y * z + x * w);
   const b = Math.asin(Math.max(-1, Math.min(1, -r01)));
-  return { x: Math.atan2(r21, r11), z: b, y: Math.atan2(r02, r00) };
+  return { x: Math.atan2(r21, r11), z: b, y: decomposeY(q) };
+}
+
+/** decompose(q).y alone (the twist about the bone), for the arm solver's many trial poses. */
+export function decomposeY(q: Readonly<Quat>): number {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  return Math.atan2(2 * (x * z + y * w), 1 - 2 * (y * y + z * z));
 }
 
 /** Writes the BAP values of rotation q for one joint into row (MPEG-4 units, rounded). */
