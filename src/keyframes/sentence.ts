@@ -89,11 +89,16 @@ export function assemble(parts: readonly Part[], rig: Rig, options: SentenceOpti
     transition(neutralBap, neutralFap, 0);
     at++; // the closing neutral frame stays zero
   }
-  const bapMask = new Uint8Array(BAP_COUNT);
-  const fapMask = new Uint8Array(FAP_COUNT);
-  for (let i = 0; i < bap.length; i++) if (bap[i] !== 0) bapMask[i % BAP_COUNT] = 1;
-  for (let i = 0; i < fap.length; i++) if (fap[i] !== 0) fapMask[i % FAP_COUNT] = 1;
-  return { frameRate: options.frameRate, frameCount: at, bap: bap.subarray(0, at * BAP_COUNT).slice(), bapMask, fap: fap.subarray(0, at * FAP_COUNT).slice(), fapMask, spans, diagnostics };
+  // The rows were counted exactly, so they are returned as they are (a copy only if not).
+  const rows = (values: Int32Array, stride: number) => (values.length === at * stride ? values : values.slice(0, at * stride));
+  return { frameRate: options.frameRate, frameCount: at, bap: rows(bap, BAP_COUNT), bapMask: movingColumns(bap, BAP_COUNT), fap: rows(fap, FAP_COUNT), fapMask: movingColumns(fap, FAP_COUNT), spans, diagnostics };
+}
+
+/** 1 per column that is not zero in some row (rows of `stride` values). */
+function movingColumns(values: Int32Array, stride: number): Uint8Array {
+  const mask = new Uint8Array(stride);
+  for (let o = 0; o < values.length; o += stride) for (let c = 0; c < stride; c++) if (values[o + c] !== 0) mask[c] = 1;
+  return mask;
 }
 
 /** A joint a transition turns: its BAP columns and its rotations at both ends. */
