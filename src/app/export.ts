@@ -4,6 +4,7 @@ import { fsw as ttf } from '@sutton-signwriting/font-ttf';
 import type { Sign } from '../notation/types.ts';
 import { formatFsw } from '../notation/format.ts';
 import { writeWebm, type EncodedVideoFrameData } from '../export/webm.ts';
+import { loadSignGlyphs } from './fonts.ts';
 
 const GAP = 20; // px between signs
 
@@ -53,6 +54,8 @@ export function toSvg(signs: readonly Sign[]): string {
 /** A PNG of the signs in a row, drawn on a canvas with the page's SignWriting fonts (an SVG in an
  * <img> could not see them). Resolves to a Blob. */
 export async function toPng(signs: readonly Sign[]): Promise<Blob> {
+  // A canvas draws with the glyphs loaded at that moment, and never again: their chunks first.
+  await loadSignGlyphs(signs);
   const images = await Promise.all(
     signs.map(
       (s) =>
@@ -60,7 +63,9 @@ export async function toPng(signs: readonly Sign[]): Promise<Blob> {
           const img = new Image();
           img.onload = () => resolve(img);
           img.onerror = () => reject(new Error('sign image failed'));
-          img.src = ttf.signPng(formatFsw(s));
+          // '-Z1', zoom 1: without a zoom, font-ttf's signPng sizes its canvas by an undefined zoom (NaN)
+          // and gives a blank 1×1 image
+          img.src = ttf.signPng(`${formatFsw(s)}-Z1`);
         }),
     ),
   );

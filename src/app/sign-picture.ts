@@ -2,9 +2,11 @@
 // string is ever parsed, so nothing a dictionary or a user wrote can become an element or an
 // event handler. Same drawing as font-ttf's signSvg (its glyph characters and 30 px font size),
 // minus its invisible copy of the FSW text and its inline styles (a CSP without 'unsafe-inline'
-// would drop those).
+// would drop those). The fonts come in chunks (fonts.ts): a picture stays hidden, keeping its
+// place, until its glyphs' chunks have arrived, so no fallback glyph or empty box is ever shown.
 import { fsw as ttf } from '@sutton-signwriting/font-ttf';
 import type { Sign } from '../notation/types.ts';
+import { loadSignGlyphs, signGlyphsReady } from './fonts.ts';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -34,6 +36,13 @@ export function signPicture(sign: Sign): SVGSVGElement {
     g.setAttribute('transform', `translate(${s.x},${s.y})`);
     g.append(glyph('sym-fill', 'white', 'SuttonSignWritingFill', ttf.symbolFill(s.key)), glyph('sym-line', 'black', 'SuttonSignWritingLine', ttf.symbolLine(s.key)));
     svg.append(g);
+  }
+  if (!signGlyphsReady([sign])) {
+    // presentation attribute (allowed under style-src 'self'); a chunk that failed still shows the
+    // picture, as the browser draws it without that chunk
+    svg.setAttribute('visibility', 'hidden');
+    const show = () => svg.removeAttribute('visibility');
+    void loadSignGlyphs([sign]).then(show, show);
   }
   return svg;
 }
