@@ -78,7 +78,7 @@ test.describe('VRML97 seams in x_ite', () => {
   const SORRY = 'M518x530S1f700494x500S21100484x492'; // as in harness/vrml-seams-node.ts
 
   /** The sign exported in Node (tests/e2e/harness/vrml-seams-node.ts, run by tsx). */
-  async function nodeExport(seams: 'keyed' | 'rigid'): Promise<{ wrl: string; bent: number; last: number; wrist: number[]; elbowAngle: number }> {
+  async function nodeExport(seams: 'keyed' | 'rigid'): Promise<{ wrl: string; bent: number; last: number; wrist: number[]; elbow: number[]; elbowAngle: number }> {
     const { execFileSync } = await import('node:child_process');
     return JSON.parse(execFileSync('npx', ['tsx', 'tests/e2e/harness/vrml-seams-node.ts', seams], { maxBuffer: 256 * 1024 * 1024, encoding: 'utf8' }));
   }
@@ -95,11 +95,11 @@ test.describe('VRML97 seams in x_ite', () => {
     return Array.from({ length: n }, (_, k) => all[i * n + k]! + (all[Math.min(i + 1, key.length - 1) * n + k]! - all[i * n + k]!) * u);
   }
 
-  /** Loads a world made in Node into the page's x_ite (with a close-up Viewpoint on the right wrist). */
-  async function show(page: Page, wrl: string, wrist: number[]) {
-    // In front of the wrist, and from the avatar's right side looking at the elbow (turned −90° about y).
+  /** Loads a world made in Node into the page's x_ite, with close-up Viewpoints: in front of the right
+   * wrist, and from the avatar's right side (turned −90° about y) at the right elbow. */
+  async function show(page: Page, { wrl, wrist, elbow }: { wrl: string; wrist: number[]; elbow: number[] }) {
     const closeup = `DEF seam_closeup Viewpoint { description "right hand" position ${wrist[0]} ${wrist[1]} ${wrist[2]! + 0.25} }\n` +
-      `DEF seam_side Viewpoint { description "right arm from the side" position ${wrist[0]! - 0.55} ${wrist[1]! + 0.05} ${wrist[2]! - 0.05} orientation 0 1 0 -1.5708 }\n`;
+      `DEF seam_side Viewpoint { description "right elbow from the side" position ${elbow[0]! - 0.45} ${elbow[1]} ${elbow[2]} orientation 0 1 0 -1.5708 }\n`;
     await page.evaluate(async (text) => {
       const browser = (window as unknown as { X3D: { getBrowser(s: string): { createX3DFromString(t: string): Promise<unknown>; replaceWorld(s: unknown): Promise<void> } } }).X3D.getBrowser('#world');
       await browser.replaceWorld(await browser.createX3DFromString(text));
@@ -124,7 +124,7 @@ test.describe('VRML97 seams in x_ite', () => {
     await open(page, `?format=vrml&fsw=${encodeURIComponent(SORRY)}`);
     // The page made the same file from the same sign.
     expect(await page.evaluate(() => window.x3dHarness.size)).toBe(keyed.wrl.length);
-    await show(page, keyed.wrl, keyed.wrist);
+    await show(page, keyed);
     const t = keyed.bent / keyed.last;
     await setFraction(page, keyed.wrl, t);
     // The seam point that moves most between the first frame and this one.
@@ -153,7 +153,7 @@ test.describe('VRML97 seams in x_ite', () => {
     await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent-side.png' });
     // The same pose with rigid segments, for comparison (its seams open at the elbow, wrist, knuckles).
     const rigid = await nodeExport('rigid');
-    await show(page, rigid.wrl, rigid.wrist);
+    await show(page, rigid);
     await setFraction(page, rigid.wrl, rigid.bent / rigid.last);
     await view(page, 'seam_closeup');
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

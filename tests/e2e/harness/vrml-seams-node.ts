@@ -1,6 +1,7 @@
 // Node side of the VRML seam check in tests/e2e/export.spec.ts (run with tsx, which resolves the
 // notation package as the app's bundler does): ASL sorry (fist: fingers closed; rubbing the chest:
-// elbow bent) exported as VRML97 on ada, with the most bent frame and where the right wrist is then.
+// elbow bent) exported as VRML97 on ada, with the most bent frame and where the right wrist and elbow
+// are then.
 // Usage: tsx tests/e2e/harness/vrml-seams-node.ts keyed|rigid → JSON on stdout.
 import { readFileSync } from 'node:fs';
 import { loadAvatar } from '../../../src/avatar/load.ts';
@@ -25,10 +26,13 @@ async function main() {
   let bent = 0;
   for (let f = 1; f < clip.frameCount; f++) if (w(f) < w(bent)) bent = f;
   const g = jointTransformsAt(track, data.skeleton, bent);
-  const wristIndex = joints.findIndex((j) => j.name === 'r_wrist');
-  const c = joints[wristIndex]!.center, o = wristIndex * TRANSFORM_SIZE;
-  const wrist = [0, 1, 2].map((r) => g[o + r]! * c[0] + g[o + 3 + r]! * c[1] + g[o + 6 + r]! * c[2] + g[o + 9 + r]!);
-  process.stdout.write(JSON.stringify({ wrl: exportVrml(clip, data, { seams }), bent, last: clip.frameCount - 1, wrist, elbowAngle: 2 * Math.acos(w(bent)) }));
+  /** Where a joint's centre is at the bent frame (world, metres). */
+  const at = (name: string) => {
+    const i = joints.findIndex((j) => j.name === name);
+    const c = joints[i]!.center, o = i * TRANSFORM_SIZE;
+    return [0, 1, 2].map((r) => g[o + r]! * c[0] + g[o + 3 + r]! * c[1] + g[o + 6 + r]! * c[2] + g[o + 9 + r]!);
+  };
+  process.stdout.write(JSON.stringify({ wrl: exportVrml(clip, data, { seams }), bent, last: clip.frameCount - 1, wrist: at('r_wrist'), elbow: at('r_elbow'), elbowAngle: 2 * Math.acos(w(bent)) }));
 }
 
 void main();
