@@ -1,7 +1,8 @@
 // The "mouth the glosses" option of the page: one checkbox, remembered per sign language (on by
 // default where the language mouths, src/interpret/mouthing.ts MOUTHING_BY_DEFAULT), and the English
-// pronunciations the Worker needs. The CMU Pronouncing Dictionary (~3.6 MB of script) is imported
-// only when mouthing is on and a gloss has Latin-script words, so the first load never carries it.
+// pronunciations the Worker needs (mouthingFor, shared with <signing-avatar>'s mouthing attribute).
+// The CMU Pronouncing Dictionary (~4.7 MB of script) is imported only when mouthing is on and a gloss
+// has Latin-script words, so the first load never carries it.
 import { englishWords, MOUTHING_BY_DEFAULT, type MouthingOptions } from '../interpret/mouthing.ts';
 import type { Sign } from '../notation/types.ts';
 
@@ -18,6 +19,18 @@ interface Store {
 }
 
 let dictionary: Promise<Readonly<Record<string, string>>> | undefined;
+
+/** The synthesis option that mouths these signs' glosses: the pronunciations of their Latin-script
+ * words, looked up in the English dictionary `english` gives (asked only when there are such words;
+ * Greek words need none, the synthesis reads them by rule). */
+export async function mouthingFor(signs: readonly Sign[], roles: readonly (string | undefined)[] | undefined, english: () => Promise<Readonly<Record<string, string>>>): Promise<MouthingOptions> {
+  const words = englishWords(signs, roles);
+  if (words.length === 0) return {};
+  const all = await english();
+  const pronunciations: Record<string, string> = {};
+  for (const w of words) if (Object.hasOwn(all, w)) pronunciations[w] = all[w]!;
+  return { pronunciations };
+}
 
 /** Adds the checkbox after `after`; `onChange` runs when the viewer turns it on or off. */
 export function setupMouthing(after: Element, store: Store, language: () => string, onChange: () => void): MouthingControl {
@@ -48,13 +61,7 @@ export function setupMouthing(after: Element, store: Store, language: () => stri
     async options(signs, roles) {
       show();
       if (!box.checked) return undefined;
-      const words = englishWords(signs, roles);
-      if (words.length === 0) return {};
-      dictionary ??= import('cmu-pronouncing-dictionary').then((m) => m.dictionary);
-      const all = await dictionary;
-      const pronunciations: Record<string, string> = {};
-      for (const w of words) if (Object.hasOwn(all, w)) pronunciations[w] = all[w]!;
-      return { pronunciations };
+      return mouthingFor(signs, roles, () => (dictionary ??= import('cmu-pronouncing-dictionary').then((m) => m.dictionary)));
     },
   };
 }

@@ -11,6 +11,10 @@ import type { Lexicon } from '../dictionary/lookup.ts';
 import { openLexicon } from './lexicon.ts';
 import type { FbaClip } from '../mpeg4/clip.ts';
 import type { Playback } from '../player/playback.ts';
+// The CMU Pronouncing Dictionary as a file of its own beside the element (dist/element/assets/): the
+// element is built as one module (no code splitting), so a dynamic import of the package would put
+// its 4.7 MB into every page's script; this way it is fetched only when a mouthed gloss needs it.
+import pronouncingUrl from 'cmu-pronouncing-dictionary?url';
 
 /** One element's share of the loop: what it shows and where it is drawn. */
 export interface View {
@@ -50,6 +54,7 @@ class Hub {
   private frameRequest = 0;
   private drawn = 0;
   private lexicon: Promise<Lexicon> | undefined;
+  private english: Promise<Readonly<Record<string, string>>> | undefined;
   private readonly observer = new IntersectionObserver((entries) => {
     for (const entry of entries) {
       const view = this.byHost.get(entry.target);
@@ -99,6 +104,16 @@ class Hub {
     return this.lexicon;
   }
 
+  /** English pronunciations (ARPAbet by lower-case word), fetched once per page when first asked;
+   * a failed fetch is forgotten, so a later sign may try again. */
+  pronunciations(): Promise<Readonly<Record<string, string>>> {
+    if (!this.english) {
+      this.english = (import(/* @vite-ignore */ new URL(pronouncingUrl, import.meta.url).href) as Promise<{ dictionary: Readonly<Record<string, string>> }>).then((m) => m.dictionary);
+      this.english.catch(() => (this.english = undefined));
+    }
+    return this.english;
+  }
+
   /** The stage, made at the first draw; null (with the reason in stageError) without WebGL. */
   private ensureStage(): Stage | null {
     if (this.stage || this.stageError) return this.stage;
@@ -145,6 +160,7 @@ class Hub {
     }
     // applyFrame sets every joint (the undriven at rest): no pose of the last element lingers.
     view.avatar.applyFrame(view.clip, view.playback.frame);
+    stage.follow(view.clip, view.playback.frame); // the camera follows the signs (player/framing.ts)
     stage.invalidate();
     if (!stage.renderIfNeeded()) return;
     const target = view.target;

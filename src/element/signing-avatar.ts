@@ -3,6 +3,10 @@
 // attributes mirrored by camelCase properties, short lowercase events with a small detail, an open
 // shadow root, nothing drawn off-screen, and no service worker registered (that is the app's choice).
 //   <signing-avatar fsw="M518x529S14c20481x471S27106503x489" autoplay controls></signing-avatar>
+// Attributes: fsw · swu · swml-src · text (words, looked up in lang's dictionaries) · lang (ISO 639-3,
+// default ase) · avatar (ada, ben) · avatar-src · autoplay · loop · rate · controls · mouthing ("on"
+// or "off": speak the glosses silently on the lips; absent, the sign language's default — on for
+// Greek Sign Language, lang="gss", off for ASL; the English pronouncing dictionary is fetched only then).
 // Events, in order: load (avatar ready) · ready (clip made) · play · sign-change {index, gloss} … ·
 // finished; pause; error {code, message, diagnostics}.
 import { Playback, type PlaybackDetail } from '../player/playback.ts';
@@ -17,6 +21,8 @@ import { exportName } from '../export/pose.ts';
 import type { Avatar } from '../avatar/binding.ts';
 import { EngineRestarted } from '../engine/client.ts';
 import { sharedHub, type View } from './hub.ts';
+import { mouthingFor } from '../app/mouthing.ts';
+import { MOUTHING_BY_DEFAULT } from '../interpret/mouthing.ts';
 import { ELEMENT_CSS } from './styles.ts';
 
 /** The avatars shipped beside the element (dist/element/avatars/), or the site's own in development. */
@@ -29,7 +35,7 @@ const RATE_MAX = 4;
 const SWML_MAX_BYTES = 2_000_000;
 
 const SOURCES = ['fsw', 'swu', 'swml-src', 'text', 'lang'] as const;
-const OBSERVED = [...SOURCES, 'avatar', 'avatar-src', 'autoplay', 'loop', 'rate', 'controls'] as const;
+const OBSERVED = [...SOURCES, 'avatar', 'avatar-src', 'autoplay', 'loop', 'rate', 'controls', 'mouthing'] as const;
 
 let sheet: CSSStyleSheet | undefined;
 const meshData = new WeakMap<Avatar, AvatarData>();
@@ -130,6 +136,15 @@ export class SigningAvatar extends HTMLElement {
     return Number.isFinite(v) && v > 0 ? Math.min(RATE_MAX, Math.max(RATE_MIN, v)) : 1;
   }
   set rate(v: number) { this.setAttribute('rate', String(v)); }
+
+  /** Whether the glosses are mouthed: attribute "on" or "off"; absent (or another value), the sign
+   * language's default (src/interpret/mouthing.ts MOUTHING_BY_DEFAULT: Greek Sign Language). Setting
+   * null removes the attribute. */
+  get mouthing(): boolean {
+    const v = this.getAttribute('mouthing');
+    return v === 'on' ? true : v === 'off' ? false : MOUTHING_BY_DEFAULT.has(this.lang || 'ase');
+  }
+  set mouthing(v: boolean | null) { this.setOrRemove('mouthing', v === null || v === undefined ? null : v ? 'on' : 'off'); }
 
   // ---- read-only state -----------------------------------------------------------------------------
   get paused(): boolean { return !this.playback.playing; }
@@ -232,7 +247,11 @@ export class SigningAvatar extends HTMLElement {
     let clip;
     try {
       const { holds, roles } = source;
-      clip = await hub.engine.run('synthesize', { signs: source.signs, options: { skeleton: avatar.skeleton, ...(holds ? { holds } : {}), ...(roles ? { roles } : {}) } });
+      // Without the pronouncing dictionary (its fetch failed) English words are left unmouthed, each
+      // with the synthesis's diagnostic; Greek ones are still read by rule.
+      const mouthing = this.mouthing ? await mouthingFor(source.signs, roles, () => hub.pronunciations()).catch(() => ({})) : undefined;
+      if (!current()) return;
+      clip = await hub.engine.run('synthesize', { signs: source.signs, options: { skeleton: avatar.skeleton, ...(holds ? { holds } : {}), ...(roles ? { roles } : {}), ...(mouthing ? { mouthing } : {}) } });
     } catch (error) {
       if (current() && !(error instanceof EngineRestarted)) this.fail('synthesis', `The signs could not be animated: ${errorText(error)}`, source.diagnostics);
       return;

@@ -1,3 +1,4 @@
+import { readdirSync, readFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { expect, test, type Page } from '@playwright/test';
 import { createRequire } from 'node:module';
@@ -482,4 +483,78 @@ test('text: a word only in a dictionary this site imported into IndexedDB is sig
   await add(page, 'kiwi', { text: 'kiwi' });
   await until(page, 'kiwi', 'ready');
   expect(await playThrough(page, 'kiwi')).toEqual(['K', 'I', 'W', 'I']);
+});
+
+/** The pronouncing dictionary's file beside the built element (dist/element/assets/), by its content. */
+function pronouncingFile(): string {
+  const dir = 'dist/element/assets';
+  const name = readdirSync(dir).find((f) => f.endsWith('.js') && readFileSync(`${dir}/${f}`, 'utf8').includes('"hello": "HH AH0 L OW1"'));
+  if (!name) throw new Error(`no pronouncing dictionary in ${dir}`);
+  return name;
+}
+
+/**
+ * How far the mouth moves over the element's clip: at every frame of it (25 a second; seek, then a
+ * draw), the largest sum of the avatar's jaw, mouth and tongue morph weights as drawn. The avatar is the
+ * element's own three.js binding (a private field: no page API shows morph weights); the page's
+ * other elements are not playing, so none draws between the seek and the reading.
+ */
+async function mouthMotion(page: Page, id: string): Promise<number> {
+  const el = page.locator(`#${id}`);
+  const duration = await el.evaluate((e: HTMLElementTagNameMap['signing-avatar']) => e.duration);
+  let most = 0;
+  for (let f = 0; f < Math.round(duration * 25); f++) {
+    await el.evaluate((e: HTMLElementTagNameMap['signing-avatar'], t) => e.seek(t), f / 25);
+    await run(page, 100);
+    const sum = await el.evaluate((e) => {
+      const avatar = (e as unknown as { loadedAvatar: { scene: { traverse(f: (o: { morphTargetDictionary?: Record<string, number>; morphTargetInfluences?: number[] }) => void): void } } }).loadedAvatar;
+      let s = 0;
+      avatar.scene.traverse((o) => {
+        for (const [name, i] of Object.entries(o.morphTargetDictionary ?? {})) if (/^(jaw|mouth|tongue)/.test(name)) s += Math.abs(o.morphTargetInfluences?.[i] ?? 0);
+      });
+      return s;
+    });
+    most = Math.max(most, sum);
+  }
+  return most;
+}
+
+test('mouthing: off for ASL by default (the mouth still, the pronouncing dictionary not fetched); "on" mouths the gloss; lang="gss" mouths by default and "off" stops it', async ({ page }) => {
+  test.setTimeout(120_000);
+  const dictionary = pronouncingFile();
+  const fetched: string[] = [];
+  page.on('request', (r) => {
+    if (r.url().endsWith(`/${dictionary}`)) fetched.push(r.url());
+  });
+  await open(page);
+  // "my": a flat hand on the chest, with no face symbol, so only mouthing can move the mouth.
+  await add(page, 'mouthed', { text: 'my' });
+  await until(page, 'mouthed', 'ready');
+  const el = page.locator('#mouthed');
+  expect(await el.evaluate((e: HTMLElementTagNameMap['signing-avatar']) => e.mouthing)).toBe(false);
+  const still = await mouthMotion(page, 'mouthed');
+  expect(fetched).toEqual([]);
+  // The property writes the attribute; the gloss is mouthed ("my": M AY → p_b_m, then the open A:).
+  await el.evaluate((e: HTMLElementTagNameMap['signing-avatar']) => (e.mouthing = true));
+  expect(await el.getAttribute('mouthing')).toBe('on');
+  await until(page, 'mouthed', 'ready', 2);
+  const mouthed = await mouthMotion(page, 'mouthed');
+  expect(fetched.length).toBe(1);
+
+  // Greek Sign Language mouths unless told not to; Greek words need no dictionary (rules).
+  const spml = '<spml><entry id="1"><term>M518x530S15a00494x500S20500484x492</term><term>ναι</term></entry></spml>';
+  await add(page, 'greek', { lang: 'gss', 'swml-src': `data:application/xml,${encodeURIComponent(spml)}` });
+  await until(page, 'greek', 'ready');
+  const greek = page.locator('#greek');
+  expect(await greek.evaluate((e: HTMLElementTagNameMap['signing-avatar']) => e.mouthing)).toBe(true);
+  const greekMouthed = await mouthMotion(page, 'greek');
+  await greek.evaluate((e) => e.setAttribute('mouthing', 'off'));
+  await until(page, 'greek', 'ready', 2);
+  const greekStill = await mouthMotion(page, 'greek');
+  console.log(`mouth morph weight (largest sum over the clip): ASL default ${still.toFixed(3)}, mouthing on ${mouthed.toFixed(3)}; GSL default ${greekMouthed.toFixed(3)}, mouthing off ${greekStill.toFixed(3)}`);
+  expect(still).toBe(0);
+  expect(greekStill).toBe(0);
+  expect(mouthed).toBeGreaterThan(0.2);
+  expect(greekMouthed).toBeGreaterThan(0.2);
+  expect(fetched.length).toBe(1); // once per page
 });
