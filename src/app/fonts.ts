@@ -13,6 +13,9 @@ const FACES = [
   ['SuttonSignWritingFill', 'fill', 0x100000],
 ] as const;
 
+/** public/fonts/ as served. */
+const FONT_DIR = 'fonts/';
+
 /** Symbols per ISWA base (6 fills × 16 rotations): a chunk's file is named by its first base. */
 const PER_BASE = 96;
 
@@ -45,8 +48,10 @@ export function loadSignWritingFonts(): Promise<void> {
   if (!registered) {
     registered = true;
     // public/fonts/ lies under the page's base in the app (and any dev server), beside the script
-    // in the element's build (base './', as its avatars).
-    const base = import.meta.env.BASE_URL.startsWith('/') ? new URL(`${import.meta.env.BASE_URL}fonts/`, location.href) : new URL('./fonts/', import.meta.url);
+    // in the element's build (base './', as its avatars). The folder is named through a constant:
+    // Vite would take a literal new URL('./fonts/', import.meta.url) for an asset of this source
+    // folder (it resolved it to fonts.ts itself).
+    const base = import.meta.env.BASE_URL.startsWith('/') ? new URL(`${import.meta.env.BASE_URL}${FONT_DIR}`, location.href) : new URL(FONT_DIR, import.meta.url);
     for (const face of chunkFaces()) document.fonts.add(new FontFace(face.family, `url(${new URL(face.file, base).href}) format('woff2')`, { unicodeRange: face.unicodeRange }));
   }
   return Promise.resolve();
