@@ -334,7 +334,7 @@ function points(values: ArrayLike<number>, vertices: readonly number[], digits: 
 }
 
 /** A piece as a Shape; a keyed piece's points are given (its vertices at the first frame, in compact order). */
-function shape(piece: Piece, coordDef: string | null, keyedPoints: Float32Array | null, faceNormals: boolean): string {
+function shape(piece: Piece, coordDef: string | null, keyedPoints: Float32Array | null, browserNormals: boolean): string {
   const { part, triangles } = piece;
   const { vertices, index } = compact(part, triangles);
   const faces = triangles.map((t) => `${index.get(part.indices[t * 3]!)} ${index.get(part.indices[t * 3 + 1]!)} ${index.get(part.indices[t * 3 + 2]!)} -1`).join(' ');
@@ -346,7 +346,7 @@ function shape(piece: Piece, coordDef: string | null, keyedPoints: Float32Array 
   // moving points. Seam pieces keep the mesh's normals, turning with their segment: where they meet
   // the rigid triangles of their segment the shading stays continuous (normals recomputed per shape
   // would show each keyed patch's outline).
-  const normal = part.normals && !faceNormals ? ` normal Normal { vector [ ${points(part.normals, vertices, DIR)} ] }` : '';
+  const normal = part.normals && !browserNormals ? ` normal Normal { vector [ ${points(part.normals, vertices, DIR)} ] }` : '';
   // Vertex colours (skin tones, eyes) replace the material's diffuse colour, as VRML97 specifies.
   const color = part.colors ? ` color Color { color [ ${points(part.colors.map(srgb), vertices, DIR)} ] }` : '';
   return `Shape { appearance Appearance { material Material { diffuseColor ${num(r, DIR)} ${num(g, DIR)} ${num(b, DIR)}${transparency} } } geometry IndexedFaceSet { solid FALSE creaseAngle 1.2 ${coord}${normal}${color} coordIndex [ ${faces} ] } }`;
