@@ -1,7 +1,8 @@
 // The static site: words or notation in, chosen signs drawn in SignWriting, synthesized in the
 // Worker and signed by the avatar. What the user typed is kept in localStorage and in the URL
 // (#text=… for words, #fsw=… for notation) so it survives reloads and can be shared.
-import { createEngine, EngineRestarted } from '../engine/client.ts';
+import { createEngine, EngineRestarted, type Engine } from '../engine/client.ts';
+import type { OpOutput } from '../engine/handlers.ts';
 import { formatFsw, moreDiagnostic, type Diagnostic, type Sign } from '../notation/index.ts';
 import type { FbaClip } from '../mpeg4/clip.ts';
 import type { Avatar } from '../avatar/binding.ts';
@@ -47,7 +48,10 @@ const plotBase = document.createElement('canvas');
 // A worker that died was started again; what the user typed stays, and is read once more — not a
 // second time if the same text stops it again (a text that kills the worker would loop).
 let restartedOn: string | undefined;
-const engine = createEngine(undefined, {
+// The engine's Worker starts once the avatar is drawn (its 80 kB script would share the avatar's
+// download), or at the first request if one comes before.
+let started: Engine | undefined;
+const engine = () => (started ??= createEngine(undefined, {
   onRestart: (message) => {
     if (restartedOn === notation.value) {
       status.textContent = `${message} It stopped again on this text, which is kept but not read again until it is edited.`;
@@ -57,7 +61,7 @@ const engine = createEngine(undefined, {
     status.textContent = `${message} Your text is kept and read again.`;
     void read();
   },
-});
+}));
 const errorText = (error: unknown) => (error instanceof Error ? error.message : String(error));
 /** The SignWriting fonts and the sign-picture maker, fetched once the avatar is drawn. */
 const writing = firstView.then(() => Promise.all([loadSignWritingFonts(), later.pictures()])).then(([, pictures]) => pictures);
@@ -247,9 +251,9 @@ async function read() {
   const text = notation.value;
   const mine = ++generation;
   document.body.dataset.reading = String(mine); // when a change is taken up (tests tell debounced from not)
-  let parsed: Awaited<ReturnType<typeof engine.run<'parse'>>>;
+  let parsed: OpOutput<'parse'>;
   try {
-    parsed = await engine.run('parse', text);
+    parsed = await engine().run('parse', text);
   } catch (error) {
     // A restart says so itself (onRestart) and reads again; any other failure is shown here.
     if (mine === generation && !(error instanceof EngineRestarted)) status.textContent = `The text could not be read: ${errorText(error)}. It is kept; edit it to try again.`;
@@ -283,7 +287,7 @@ async function synthesize(mine: number) {
   try {
     const mouth = await mouthing.options(signs, roles);
     if (mine !== generation) return;
-    next = await engine.run('synthesize', { signs, options: { ...(a ? { skeleton: a.skeleton } : {}), ...(holds ? { holds } : {}), ...(roles ? { roles } : {}), ...(mouth ? { mouthing: mouth } : {}) } });
+    next = await engine().run('synthesize', { signs, options: { ...(a ? { skeleton: a.skeleton } : {}), ...(holds ? { holds } : {}), ...(roles ? { roles } : {}), ...(mouth ? { mouthing: mouth } : {}) } });
   } catch (error) {
     if (mine === generation && !(error instanceof EngineRestarted)) playerStatus.textContent = `The signs could not be animated: ${errorText(error)}.`;
     return;
@@ -572,7 +576,7 @@ for (const button of document.querySelectorAll<HTMLButtonElement>('[data-export]
         stage?.invalidate();
       }
       // Cancel ends the Worker's export at once (EngineCancelled, dropped by the panel).
-      return engine.run('export', { format, clip: shown, avatar: data, name }, { onProgress: progress, signal });
+      return engine().run('export', { format, clip: shown, avatar: data, name }, { onProgress: progress, signal });
     });
   });
 
@@ -634,6 +638,10 @@ void (async () => {
   avatarReady = loadAvatarNamed(avatarChoice.value);
   if (!(await avatarReady)) noAvatar();
   await firstView;
+  // The Worker starts now and makes the avatar's rig (arm chains, landmarks: ~90 ms) before the
+  // first signs come: synthesizing no sign does only that.
+  const body = await avatarReady;
+  engine().run('synthesize', { signs: [], options: body ? { skeleton: body.skeleton } : {} }).catch(() => undefined);
   // The offline kiosk's precache (19 MB) downloads after the first view, not beside it.
   void import('./pwa.ts');
   if (source === 'notation') void read();
