@@ -7,7 +7,7 @@
 // (--verbose lists each run's requests before the first draw: arrival ms after navigation, KB, path).
 //
 // What is measured, and how:
-// - first avatar draw: the app's performance.mark('avatar-first-draw') (src/app/first-draw.ts);
+// - first avatar draw: the app's performance.mark('avatar-first-draw') (src/app/first-view.ts);
 //   a build without it falls back to the first WebGL draw call of the page (the stage draws nothing
 //   but the avatar, so both name the same moment; the row says which was used).
 // - bytes before it: the gzip bodies the server sent for the requests it received before that moment
