@@ -48,6 +48,30 @@ export interface Avatar {
   palmNormal(side: 'l' | 'r'): Vec3;
   /** Back to the rest pose (the H-Anim default pose), neutral face. */
   reset(): void;
+  /** What the profile names that the scene lacks, and how missing joints were made up for. */
+  readonly report: BindingReport;
+}
+
+/**
+ * A binding's gaps as data (three's PropertyBinding warns on the console for a track whose node is
+ * missing; here code can read and show them). Nothing in it stops the avatar from playing: a missing
+ * node is skipped, a missing joint's BAPs fold into a neighbour or are dropped.
+ */
+export interface BindingReport {
+  /** Profile joints (ISO name or helper bone name) whose node the scene lacks. */
+  missingJoints: { joint: string; node: string }[];
+  /** Profile sites whose node the scene lacks (jointPosition throws for them). */
+  missingSites: { site: string; node: string }[];
+  /** Morph targets the profile's FAP, viseme and expression mapping moves that no mesh of the scene has. */
+  missingMorphs: string[];
+  /** FAP-driven joint rotations (profile.fapJoints) whose joint is not bound: those FAPs move nothing. */
+  missingFapJoints: { fap: number; joint: string }[];
+  /** H-Anim joints with BAPs the scene lacks, folded into a present neighbour (src/kinematics/joint-drivers.ts). */
+  folded: HAnimJointName[];
+  /** H-Anim joints with BAPs the scene lacks and no neighbour takes: their BAPs move nothing. */
+  dropped: HAnimJointName[];
+  /** Retargeting gaps: bones of the scene (three.js Bone nodes) that no profile joint or site binds. */
+  unmappedBones: string[];
 }
 
 /** Options for {@link bindAvatar}. */
@@ -154,10 +178,18 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
   const tmpScale = new Vector3();
 
   const findNode = (name: string): Object3D | undefined => scene.getObjectByName(name);
+  const missingJoints: BindingReport['missingJoints'] = [];
+  const missingSites: BindingReport['missingSites'] = [];
+  const missingFapJoints: BindingReport['missingFapJoints'] = [];
+  const boundObjects = new Set<Object3D>();
 
   for (const joint of profile.joints) {
     const node = findNode(joint.node);
-    if (!node) continue;
+    if (!node) {
+      missingJoints.push({ joint: joint.name, node: joint.node });
+      continue;
+    }
+    boundObjects.add(node);
     const restLocal = node.quaternion.clone();
     mA.multiplyMatrices(rootInv, node.matrixWorld);
     const restWorld = new Quaternion();
@@ -176,7 +208,10 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
   }
   for (const site of profile.sites) {
     const node = findNode(site.node);
-    if (node) lookup.set(site.name, node);
+    if (node) {
+      lookup.set(site.name, node);
+      boundObjects.add(node);
+    } else missingSites.push({ site: site.name, node: site.node });
   }
 
   // 1–2. Which BAP sets drive which bound node (src/kinematics/joint-drivers.ts).
@@ -189,7 +224,10 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
   for (const fj of fapJoints(profile)) {
     const h = ISO_TO_11.get(fj.joint) ?? (fj.joint in HANIM_JOINTS ? (fj.joint as HAnimJointName) : undefined);
     const target = h ? byHanim.get(h) : nodeIndex.get(fj.joint);
-    if (target === undefined) continue;
+    if (target === undefined) {
+      missingFapJoints.push({ fap: fj.column + 1, joint: fj.joint });
+      continue;
+    }
     fapJointList.push({ column: fj.column, target, axis: new Vector3(...fj.axis) });
   }
 
@@ -256,6 +294,11 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
       }
     });
     if (any) morphMeshes.push({ mesh, index });
+  });
+  const missingMorphs = morphNames.filter((_, i) => !morphMeshes.some((m) => m.index[i]! >= 0));
+  const unmappedBones: string[] = [];
+  scene.traverse((o) => {
+    if ((o as { isBone?: boolean }).isBone && !boundObjects.has(o)) unmappedBones.push(o.name);
   });
 
   const palmSites = { l: lookup.get('l_palm'), r: lookup.get('r_palm') };
@@ -432,7 +475,7 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
 
   reset();
   const skeleton = skeletonFromProfile(profile);
-  const avatar: Avatar & { folded: readonly string[]; dropped: readonly string[] } = {
+  return {
     scene,
     profile,
     skeleton,
@@ -441,10 +484,8 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
     jointPosition,
     palmNormal,
     reset,
-    folded,
-    dropped,
+    report: { missingJoints, missingSites, missingMorphs, missingFapJoints, folded, dropped, unmappedBones },
   };
-  return avatar;
 }
 
 /** Names jointPosition accepts on every avatar: H-Anim sites. */
