@@ -25,7 +25,7 @@ import { HANIM_JOINTS, HANIM_SITES, type HAnimJointName } from '../../tables/han
 import type { JointBaps } from '../kinematics/bap-rotation.ts';
 import { drivesRow, jointDrivers } from '../kinematics/joint-drivers.ts';
 import type { Skeleton } from '../kinematics/skeleton.ts';
-import type { Vec3 } from '../kinematics/quat.ts';
+import type { Vec3 } from '../kinematics/vec.ts';
 import { BAP_COUNT, FAP_COUNT, type FbaClip } from '../mpeg4/clip.ts';
 import { fapJoints, fapMorphs, frameMorphWeightsInto } from './fap-morphs.ts';
 import { skeletonFromProfile, type AvatarProfile } from './profile.ts';

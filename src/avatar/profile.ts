@@ -2,7 +2,7 @@
 // with. Pure: no three.js, so synthesis in the Worker and in Node uses the same numbers as the scene.
 import { HANIM_JOINTS, HANIM_SITES, type HAnimJointName, type HAnimSiteName } from '../../tables/hanim-joints.ts';
 import type { Skeleton, SkeletonJoint, SkeletonSite, SiteTwist } from '../kinematics/skeleton.ts';
-import { sub, unit, type Vec3 } from '../kinematics/quat.ts';
+import { sub, unit, type Vec3 } from '../kinematics/vec.ts';
 
 export interface ProfileJoint {
   /** ISO/IEC 19774 name, or the rig's own name for helper joints (twist bones). */

@@ -8,7 +8,7 @@ import { Matrix4, Object3D, Quaternion, Vector3 } from 'three';
 import { HANIM_JOINTS, HANIM_SITES, type HAnimJointName, type HAnimSiteName } from '../../tables/hanim-joints.ts';
 import { MIXAMO_SITES, MIXAMO_TO_HANIM } from '../../tables/retarget-mixamo.ts';
 import { VRM_TO_HANIM } from '../../tables/retarget-vrm.ts';
-import type { Vec3 } from '../kinematics/quat.ts';
+import type { Vec3 } from '../kinematics/vec.ts';
 import type { NamingScheme } from './binding.ts';
 import type { AvatarProfile, ProfileFapJoint, ProfileJoint, ProfileSite } from './profile.ts';
 

@@ -2,7 +2,7 @@
 // (no head circle), which the page → body mapping reads as the neutral place in front of the lower
 // chest. Signers spell beside the signing shoulder instead, between shoulder and chin height, a
 // forearm's length in front: the hand stays there from letter to letter (ASL and GSL alike).
-import { add, distance, scale, sub, type Vec3 } from '../kinematics/quat.ts';
+import { add, distance, scale, sub, type Vec3 } from '../kinematics/vec.ts';
 import type { HandPlan, HandSide, SignPlan } from './plan.ts';
 import type { BodyLandmarks } from './space.ts';
 

@@ -3,7 +3,7 @@ import { CONTACTS, DYNAMICS, MOVEMENTS } from '../../tables/movements.ts';
 import type { HAnimSiteName } from '../../tables/hanim-joints.ts';
 import { classify } from '../notation/iswa.ts';
 import type { Sign, SignSymbol } from '../notation/types.ts';
-import { add, cross, scale, unit, type Vec3 } from '../kinematics/quat.ts';
+import { add, cross, scale, unit, type Vec3 } from '../kinematics/vec.ts';
 import { isHandshapeBase, type HandSide } from './handshape.ts';
 import { handOrientation, pageAngle, pageDirection } from './orientation.ts';
 import type { ContactPlan, HandPlan, MovementPlan, SignPlan } from './plan.ts';

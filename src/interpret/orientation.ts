@@ -3,7 +3,7 @@
 // right is the signer's right (−X); up the page is up (+Y) in the wall plane and forward (+Z) in the
 // floor plane. Rotations 0–7 turn the glyph counter-clockwise in 45° steps; 8–f are the mirrored
 // glyph turned clockwise (checked on the font's glyphs: S10001 points up-left, S10009 up-right).
-import { cross, unit, type Vec3 } from '../kinematics/quat.ts';
+import { cross, unit, type Vec3 } from '../kinematics/vec.ts';
 import { HINGED_ASIDE } from '../../tables/handshapes.ts';
 
 /** Angle of the glyph's "up" on the page, radians counter-clockwise, and whether it is mirrored. */

@@ -2,7 +2,7 @@
 // it is and which way fingers and palm point, the movements, contacts, dynamics and face cues.
 import type { ContactRow, MovementRow } from '../../tables/movements.ts';
 import type { SignSymbol } from '../notation/types.ts';
-import type { Vec3 } from '../kinematics/quat.ts';
+import type { Vec3 } from '../kinematics/vec.ts';
 import type { HandSide } from './handshape.ts';
 
 export type { HandSide };

@@ -5,7 +5,7 @@
 // that does not touch is held off (handPlace) come from the same reading. With no head drawn, the
 // hands are around the sign's centre in front of the chest.
 import type { Skeleton } from '../kinematics/skeleton.ts';
-import { add, scale, unit, type Vec3 } from '../kinematics/quat.ts';
+import { add, scale, unit, type Vec3 } from '../kinematics/vec.ts';
 import type { HAnimSiteName } from '../../tables/hanim-joints.ts';
 import { BODY_PLACE_ROWS, HEAD_RADIUS, PLACE_UNIT_ADA, type BodyPlaceRow } from '../../tables/body-places.ts';
 import { GLYPH_SIZES_PACKED } from '../../tables/glyph-sizes.ts';

@@ -3,7 +3,8 @@
 // the elbow's swivel chosen among natural positions so the wrist stays within its range; the wrist
 // takes the remaining turn. The paper names contact as its main open problem; this closes it.
 import { JOINT_BAPS, decomposeY } from '../kinematics/bap-rotation.ts';
-import { IDENTITY, add, angleBetween, axisAngle, conjugate, cross, dot, fromBasis, mul, rotate, scale, sub, unit, type Quat, type Vec3 } from '../kinematics/quat.ts';
+import { IDENTITY, angleBetween, axisAngle, conjugate, fromBasis, mul, rotate, type Quat } from '../kinematics/quat.ts';
+import { add, cross, dot, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
 import type { Pose, Skeleton } from '../kinematics/skeleton.ts';
 import type { HandSide } from '../interpret/plan.ts';
 

@@ -12,7 +12,7 @@ import { FINGERS } from '../../tables/handshapes.ts';
 import { HANDSHAPE_SLOTS, handshapeBapIds, handshapeOf, handshapeValues, type HandSide, type HandshapePose, type HandshapeSlot } from '../interpret/handshape.ts';
 import type { Finger, ThumbState } from '../../tables/handshapes.ts';
 import { JOINT_BAPS, jointRotation } from '../kinematics/bap-rotation.ts';
-import { add, distance, dot, scale, sub, unit, type Vec3 } from '../kinematics/quat.ts';
+import { add, distance, dot, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
 import { forwardKinematics, sitePosition, type Skeleton } from '../kinematics/skeleton.ts';
 
 const DEG = Math.PI / 180 / 1e-5; // degrees → BAP units

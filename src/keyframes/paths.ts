@@ -3,7 +3,7 @@
 // between key frames. `turn` is the hand's extra roll about its forearm (radians) for rotations, and
 // `fingers` the extra finger flexion (radians) for squeeze, flick and hinge.
 import { MOVEMENT_SIZES } from '../../tables/movements.ts';
-import { add, cross, scale, unit, type Vec3 } from '../kinematics/quat.ts';
+import { add, cross, scale, unit, type Vec3 } from '../kinematics/vec.ts';
 import type { MovementPlan } from '../interpret/plan.ts';
 
 export interface PathSample {

@@ -9,7 +9,8 @@
 // joint takes it.
 import { HANIM_JOINTS, type HAnimJointName } from '../../tables/hanim-joints.ts';
 import { JOINT_BAPS, jointRotation, type JointBaps } from './bap-rotation.ts';
-import { axisAngle, mul, IDENTITY, type Quat, type Vec3 } from './quat.ts';
+import { axisAngle, mul, IDENTITY, type Quat } from './quat.ts';
+import { type Vec3 } from './vec.ts';
 
 /** The BAP sets one present joint composes: before · own · after. */
 export interface JointDriver {

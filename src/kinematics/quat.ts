@@ -1,7 +1,7 @@
 // Minimal rotation math on plain tuples for the pure core (three.js stays in the avatar binding).
-// Quaternions are [x, y, z, w], unit length; vectors [x, y, z] in the humanoid frame, metres.
+// Quaternions are [x, y, z, w], unit length; vectors (./vec.ts) [x, y, z] in the humanoid frame, metres.
+import { cross, dot, unit, type Vec3 } from './vec.ts';
 
-export type Vec3 = [number, number, number];
 export type Quat = [number, number, number, number];
 
 export const IDENTITY: Readonly<Quat> = [0, 0, 0, 1];
@@ -103,16 +103,3 @@ export function angleBetween(a: Readonly<Quat>, b: Readonly<Quat>): number {
   const d = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
   return 2 * Math.acos(Math.min(1, d));
 }
-
-export const add = (a: Readonly<Vec3>, b: Readonly<Vec3>): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-export const sub = (a: Readonly<Vec3>, b: Readonly<Vec3>): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-export const scale = (a: Readonly<Vec3>, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
-export const dot = (a: Readonly<Vec3>, b: Readonly<Vec3>): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-export const cross = (a: Readonly<Vec3>, b: Readonly<Vec3>): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-export const length = (a: Readonly<Vec3>): number => Math.hypot(a[0], a[1], a[2]);
-export const distance = (a: Readonly<Vec3>, b: Readonly<Vec3>): number => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-export function unit(a: Readonly<Vec3>): Vec3 {
-  const n = length(a) || 1;
-  return [a[0] / n, a[1] / n, a[2] / n];
-}
-export const lerp3 = (a: Readonly<Vec3>, b: Readonly<Vec3>, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];

@@ -2,7 +2,8 @@
 // it. Synthesis aims hands with it; the avatar binding builds one from the glTF so the same numbers
 // describe what the avatar will do.
 import type { HAnimJointName, HAnimSiteName } from '../../tables/hanim-joints.ts';
-import { add, axisAngle, conjugate, mul, rotate, sub, IDENTITY, type Quat, type Vec3 } from './quat.ts';
+import { axisAngle, conjugate, mul, rotate, IDENTITY, type Quat } from './quat.ts';
+import { add, sub, type Vec3 } from './vec.ts';
 
 export interface SkeletonJoint {
   /** H-Anim 1.1 name (the one BAP names use). */

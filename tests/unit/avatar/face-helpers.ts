@@ -2,7 +2,7 @@
 import { Vector3, type SkinnedMesh } from 'three';
 import type { Avatar } from '../../../src/avatar/binding.ts';
 import type { FbaClip } from '../../../src/mpeg4/clip.ts';
-import type { Vec3 } from '../../../src/kinematics/quat.ts';
+import type { Vec3 } from '../../../src/kinematics/vec.ts';
 
 /** Vertices of the avatar's skinned meshes (skin, eyeballs, teeth, tongue) within radius (m) of a
  * point at rest, world frame. */

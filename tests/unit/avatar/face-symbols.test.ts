@@ -7,7 +7,7 @@ import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import { parseNotation } from '../../../src/notation/index.ts';
 import { AVATARS, avatar, profileOf } from './helpers.ts';
 import { displacement, region, type Region } from './face-helpers.ts';
-import type { Vec3 } from '../../../src/kinematics/quat.ts';
+import type { Vec3 } from '../../../src/kinematics/vec.ts';
 
 /** The part of the face a base moves, by the table's base ranges; [site names, radius in m]. */
 export function partOf(base: number): { part: string; sites: string[]; radius: number } {

@@ -7,7 +7,7 @@ import { displacement, nearestPosed, region } from './face-helpers.ts';
 import { fapMorphs, frameMorphWeightsInto } from '../../../src/avatar/fap-morphs.ts';
 import { EXPRESSIONS, VISEMES } from '../../../tables/fap.ts';
 import type { FbaClip } from '../../../src/mpeg4/clip.ts';
-import type { Vec3 } from '../../../src/kinematics/quat.ts';
+import type { Vec3 } from '../../../src/kinematics/vec.ts';
 
 function viseme(s1: number, s2 = 0, blend = 63, low: Parameters<typeof pose>[1] = {}): FbaClip {
   const clip = pose({}, low);

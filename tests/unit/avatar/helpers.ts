@@ -7,7 +7,7 @@ import type { Avatar } from '../../../src/avatar/binding.ts';
 import type { AvatarProfile } from '../../../src/avatar/profile.ts';
 import { createClip } from '../../../src/mpeg4/create-clip.ts';
 import type { FbaClip } from '../../../src/mpeg4/clip.ts';
-import type { Vec3 } from '../../../src/kinematics/quat.ts';
+import type { Vec3 } from '../../../src/kinematics/vec.ts';
 
 export const AVATARS = ['ada', 'ben'] as const;
 export type AvatarName = (typeof AVATARS)[number];

@@ -8,7 +8,7 @@ import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { gltfLoader } from '../../../src/avatar/load.ts';
 import { HANIM_JOINTS, HANIM_SITES, type HAnimSiteName } from '../../../tables/hanim-joints.ts';
 import { skeletonFromProfile } from '../../../src/avatar/profile.ts';
-import type { Vec3 } from '../../../src/kinematics/quat.ts';
+import type { Vec3 } from '../../../src/kinematics/vec.ts';
 import { AVATARS, profileOf, sub, dot } from './helpers.ts';
 
 type V = [number, number, number];

@@ -10,7 +10,7 @@ import { parseNotation, parseSpml } from '../../../src/notation/index.ts';
 import type { Sign } from '../../../src/notation/types.ts';
 import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import type { Avatar } from '../../../src/avatar/binding.ts';
-import { distance, scale, add, sub, type Vec3 } from '../../../src/kinematics/quat.ts';
+import { distance, scale, add, sub, type Vec3 } from '../../../src/kinematics/vec.ts';
 import { avatar } from '../avatar/helpers.ts';
 import { hasShared, readShared } from '../notation/shared-data.ts';
 

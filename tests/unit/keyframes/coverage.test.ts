@@ -6,7 +6,7 @@ import type { Sign, SignSymbol } from '../../../src/notation/types.ts';
 import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import { handshapeValues, isHandshapeBase } from '../../../src/interpret/handshape.ts';
 import { handOrientation } from '../../../src/interpret/orientation.ts';
-import { dot } from '../../../src/kinematics/quat.ts';
+import { dot } from '../../../src/kinematics/vec.ts';
 import { FACE_SYMBOLS } from '../../../src/interpret/face-variants.ts';
 import { interpretSign } from '../../../src/interpret/interpret.ts';
 import { landmarks } from '../../../src/interpret/space.ts';

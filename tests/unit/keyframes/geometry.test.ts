@@ -5,7 +5,7 @@ import { parseNotation } from '../../../src/notation/index.ts';
 import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import type { Avatar } from '../../../src/avatar/binding.ts';
 import type { FbaClip } from '../../../src/mpeg4/clip.ts';
-import { distance, dot, sub, unit, type Vec3 } from '../../../src/kinematics/quat.ts';
+import { distance, dot, sub, unit, type Vec3 } from '../../../src/kinematics/vec.ts';
 import { avatar } from '../avatar/helpers.ts';
 
 let ada: Avatar;

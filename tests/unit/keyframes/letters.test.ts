@@ -13,7 +13,7 @@ import type { Avatar } from '../../../src/avatar/binding.ts';
 import type { FbaClip } from '../../../src/mpeg4/clip.ts';
 import { ALPHABET_ASE, type AlphabetRow } from '../../../tables/alphabet-ase.ts';
 import { ALPHABET_GSS } from '../../../tables/alphabet-gss.ts';
-import { add, distance, dot, scale, sub, unit, type Vec3 } from '../../../src/kinematics/quat.ts';
+import { add, distance, dot, scale, sub, unit, type Vec3 } from '../../../src/kinematics/vec.ts';
 import { avatar, AVATARS, type AvatarName } from '../avatar/helpers.ts';
 
 const avatars = {} as Record<AvatarName, Avatar>;

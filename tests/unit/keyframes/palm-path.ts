@@ -7,7 +7,7 @@ import { parseNotation } from '../../../src/notation/index.ts';
 import { synthesize, type SynthesisOptions } from '../../../src/keyframes/synthesize.ts';
 import type { Avatar } from '../../../src/avatar/binding.ts';
 import type { FbaClip } from '../../../src/mpeg4/clip.ts';
-import type { Vec3 } from '../../../src/kinematics/quat.ts';
+import type { Vec3 } from '../../../src/kinematics/vec.ts';
 import { avatar } from '../avatar/helpers.ts';
 
 export const ada = (): Promise<Avatar> => avatar('ada');

@@ -20,7 +20,7 @@ import { landmarks } from '../../../src/interpret/space.ts';
 import { samplePath } from '../../../src/keyframes/paths.ts';
 import { MOVEMENTS } from '../../../tables/movements.ts';
 import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
-import type { Vec3 } from '../../../src/kinematics/quat.ts';
+import type { Vec3 } from '../../../src/kinematics/vec.ts';
 import { ada, clipOf, jointPath, leftOfChord, page, signedArea, turnAngle } from './palm-path.ts';
 
 let who: Avatar;

@@ -1,0 +1,17 @@
+// Vector math on plain tuples for the pure core (three.js stays in the avatar binding): [x, y, z] in
+// the humanoid frame, metres (+X the avatar's left, +Y up, +Z forward). Rotations are in ./quat.ts.
+
+export type Vec3 = [number, number, number];
+
+export const add = (a: Readonly<Vec3>, b: Readonly<Vec3>): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+export const sub = (a: Readonly<Vec3>, b: Readonly<Vec3>): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+export const scale = (a: Readonly<Vec3>, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
+export const dot = (a: Readonly<Vec3>, b: Readonly<Vec3>): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+export const cross = (a: Readonly<Vec3>, b: Readonly<Vec3>): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+export const length = (a: Readonly<Vec3>): number => Math.hypot(a[0], a[1], a[2]);
+export const distance = (a: Readonly<Vec3>, b: Readonly<Vec3>): number => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+export function unit(a: Readonly<Vec3>): Vec3 {
+  const n = length(a) || 1;
+  return [a[0] / n, a[1] / n, a[2] / n];
+}
+export const lerp3 = (a: Readonly<Vec3>, b: Readonly<Vec3>, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
