@@ -97,6 +97,18 @@ async function figureRows(page: Page): Promise<{ top: number; bottom: number; he
   });
 }
 
+/** Waits until the app's clip stays the same for 1.5 s of real time: a change of avatar may be
+ * followed by another synthesis, whose new clip would show frame 0 (the rest pose) after a seek. */
+async function settled(page: Page) {
+  let id = await page.evaluate(() => document.body.dataset.clip);
+  for (let tries = 0; tries < 20; tries++) {
+    await page.waitForTimeout(1500);
+    const now = await page.evaluate(() => document.body.dataset.clip);
+    if (now === id) return;
+    id = now;
+  }
+}
+
 test.beforeAll(({ browser }) => warmUpApp(browser));
 
 for (const who of ['ada', 'ben'] as const) {
@@ -106,6 +118,7 @@ for (const who of ['ada', 'ben'] as const) {
       const before = await page.evaluate(() => window.__app.playback.clip);
       await page.getByRole('combobox', { name: 'Avatar' }).selectOption('ben');
       await expect.poll(() => page.evaluate((b) => window.__app.playback.clip !== b && window.__app.jointPosition('r_wrist') !== null, before), { timeout: 30_000 }).toBe(true);
+      await settled(page);
     }
     const span = await page.evaluate(() => window.__app.playback.clip!.spans[0]!);
     const names = ['forehead', 'chin', 'l_elbow', 'r_elbow', ...handPoints('l'), ...handPoints('r')];

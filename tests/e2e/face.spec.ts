@@ -135,6 +135,18 @@ const mouthWidth = async (page: Page) => {
   return Math.hypot(p.l_mouth_corner![0] - p.r_mouth_corner![0], p.l_mouth_corner![1] - p.r_mouth_corner![1]);
 };
 
+/** Waits until the app's clip stays the same for 1.5 s of real time: a change of avatar may be
+ * followed by another synthesis, whose new clip would show frame 0 (the rest pose) after a seek. */
+async function settled(page: Page) {
+  let id = await page.evaluate(() => document.body.dataset.clip);
+  for (let tries = 0; tries < 20; tries++) {
+    await page.waitForTimeout(1500);
+    const now = await page.evaluate(() => document.body.dataset.clip);
+    if (now === id) return;
+    id = now;
+  }
+}
+
 test.beforeAll(({ browser }) => warmUpApp(browser));
 
 test('every face part shown: the Face camera sees each representative symbol change its region of the picture', async ({ page }) => {
@@ -230,6 +242,7 @@ for (const who of ['ada', 'ben'] as const) {
       const before = await page.evaluate(() => window.__app.playback.clip);
       await page.getByRole('combobox', { name: 'Avatar' }).selectOption('ben');
       await expect.poll(() => page.evaluate((b) => window.__app.playback.clip !== b && window.__app.jointPosition('mouth') !== null, before), { timeout: 30_000 }).toBe(true);
+      await settled(page);
     }
     // A 640 px tall view (4:3), as on a laptop.
     await page.evaluate(() => {
