@@ -3,7 +3,7 @@
 // between key frames. `turn` is the hand's extra roll about its forearm (radians) for rotations, and
 // `fingers` the extra finger flexion (radians) for squeeze, flick and hinge.
 import { MOVEMENT_SIZES } from '../../tables/movements.ts';
-import { add, cross, scale, unit, type Vec3 } from '../kinematics/vec.ts';
+import { add, cross, scale, smoothstep, unit, type Vec3 } from '../kinematics/vec.ts';
 import type { MovementPlan } from '../interpret/plan.ts';
 
 export interface PathSample {
@@ -121,7 +121,7 @@ export function samplePath(m: MovementPlan, t: number): PathSample {
       return { ...ZERO, fingers: 1.1 * Math.sin(t * Math.PI * n) };
     case 'flick':
       // From closed to open: fingers start curled and spring straight.
-      return { ...ZERO, fingers: 1.2 * (1 - smooth(Math.min(1, t * n * 2 - Math.floor(t * n) * 2))) };
+      return { ...ZERO, fingers: 1.2 * (1 - smoothstep(Math.min(1, t * n * 2 - Math.floor(t * n) * 2))) };
     case 'squeeze-flick':
       return { ...ZERO, fingers: 1.0 * Math.sin(t * Math.PI * 2) };
     case 'hinge':
@@ -132,7 +132,6 @@ export function samplePath(m: MovementPlan, t: number): PathSample {
   }
 }
 
-const smooth = (x: number) => x * x * (3 - 2 * x);
 const triangle = (x: number) => {
   const f = x - Math.floor(x);
   return f < 0.5 ? 4 * f - 1 : 3 - 4 * f;

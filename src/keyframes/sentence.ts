@@ -4,6 +4,7 @@
 import { BAP_COUNT, FAP_COUNT, type FbaClip } from '../mpeg4/clip.ts';
 import { jointRotation, writeJointRotation } from '../kinematics/bap-rotation.ts';
 import { slerp, type Quat } from '../kinematics/quat.ts';
+import { smoothstep } from '../kinematics/vec.ts';
 import type { Diagnostic } from '../diagnostic.ts';
 import type { Rig, SignFrames } from './sign-frames.ts';
 
@@ -19,8 +20,6 @@ export interface SentenceOptions {
 }
 
 export type Part = { kind: 'sign'; sign: number; frames: SignFrames } | { kind: 'pause'; sign: number; seconds: number };
-
-const ease = (t: number) => t * t * (3 - 2 * t);
 
 /** Frames one part adds to a clip: a sign's transition, frames and hold, or a pause.
  * @example partFrames({ kind: 'pause', sign: 0, seconds: 0.4 }, { frameRate: 25, … }) // → 10 */
@@ -135,7 +134,7 @@ function blendRow(a: Int32Array, aFrame: number, b: Int32Array, bFrame: number, 
     for (let c = 0; c < BAP_COUNT; c++) out[oo + c] = Math.round(a[ao + c]! + (b[bo + c]! - a[ao + c]!) * u);
     return;
   }
-  const e = ease(u);
+  const e = smoothstep(u);
   // Translations and joints the avatar lacks blend linearly; the rest by slerp.
   for (let c = 0; c < BAP_COUNT; c++) out[oo + c] = Math.round(a[ao + c]! + (b[bo + c]! - a[ao + c]!) * e);
   for (const t of turning) writeJointRotation(slerp(t.from, t.to, e), t.baps, out, oo);

@@ -6,7 +6,7 @@ import type { HAnimSiteName } from '../../tables/hanim-joints.ts';
 import { BAP_COUNT, FAP_COUNT } from '../mpeg4/clip.ts';
 import { JOINT_BAPS, jointRotation, writeJointRotation } from '../kinematics/bap-rotation.ts';
 import { IDENTITY, axisAngle, conjugate, mul, rotate, type Quat } from '../kinematics/quat.ts';
-import { add, dot, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
+import { add, dot, scale, smoothstep, sub, unit, type Vec3 } from '../kinematics/vec.ts';
 import { ancestry, forwardKinematics, siteFrame, sitePosition, type Skeleton, type SkeletonSite } from '../kinematics/skeleton.ts';
 import { handshapeBapIds } from '../interpret/handshape.ts';
 import { fittedHandshape } from './hand-closure.ts';
@@ -299,7 +299,7 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
 
 /** Speed profiles over a movement's time, t ∈ [0, 1]. */
 const EASE: Record<SignPlan['easing'], (t: number) => number> = {
-  smooth: (t) => t * t * (3 - 2 * t),
+  smooth: smoothstep,
   tense: (t) => 1 - (1 - t) ** 3,
   relaxed: (t) => (1 - Math.cos(Math.PI * t)) / 2,
   gradual: (t) => t,

@@ -1,5 +1,6 @@
 // Vector math on plain tuples for the pure core (three.js stays in the avatar binding): [x, y, z] in
-// the humanoid frame, metres (+X the avatar's left, +Y up, +Z forward). Rotations are in ./quat.ts.
+// the humanoid frame, metres (+X the avatar's left, +Y up, +Z forward), and the scalar ease they are
+// blended with. Rotations are in ./quat.ts.
 
 export type Vec3 = [number, number, number];
 
@@ -15,3 +16,6 @@ export function unit(a: Readonly<Vec3>): Vec3 {
   return [a[0] / n, a[1] / n, a[2] / n];
 }
 export const lerp3 = (a: Readonly<Vec3>, b: Readonly<Vec3>, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+
+/** Hermite ease 3t² − 2t³ of t ∈ [0, 1]: 0 → 0, 1 → 1, zero speed at both ends. */
+export const smoothstep = (t: number): number => t * t * (3 - 2 * t);

@@ -23,6 +23,7 @@ import { BAP_COUNT } from '../mpeg4/clip.ts';
 import { JOINT_BAPS, jointRotation } from '../kinematics/bap-rotation.ts';
 import { forwardKinematics, jointIndex, sitePosition, type Skeleton, type SkeletonSite } from '../kinematics/skeleton.ts';
 import { IDENTITY, type Quat } from '../kinematics/quat.ts';
+import { smoothstep } from '../kinematics/vec.ts';
 
 /** Where a camera is: vertical field of view (degrees), position and the point it looks at
  * (metres, humanoid frame: +x the signer's left, +y up, +z forward). */
@@ -95,8 +96,6 @@ export function shiftToHold(view: PresetView, points: readonly number[]): number
   if (low > high) return low;
   return Math.min(Math.max(0, low), high);
 }
-
-const smoothstep = (t: number) => t * t * (3 - 2 * t);
 
 /**
  * The Front camera's vertical shift (metres) for each frame of the clip: per sign the shift that
