@@ -69,6 +69,7 @@ test('#text=hello fetches only the chunks of the symbols shown, after the avatar
   expect(names.filter((n) => !n.endsWith('.woff2'))).toEqual([]);
   expect(names).toEqual(expected); // each needed chunk once, no other
   expect(expected.length).toBeGreaterThan(0);
+  await page.locator('#signs li').first().screenshot({ path: 'test-results/screens/fonts-hello-sign.png' });
   // The fonts wait for the avatar: no chunk was asked for before its first draw.
   const [drawn, firstFont] = await page.evaluate(() => [
     performance.getEntriesByName('avatar-first-draw')[0]?.startTime ?? NaN,
