@@ -176,14 +176,12 @@ function faceTilt(): Map<number, FaceVariant> {
  * 0–7, right for 8–15).
  */
 function faceNose(tilting: boolean): Map<number, FaceVariant> {
-  const table: readonly (readonly [turn: number, pitch: number])[] = [
-    [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1], [1, 0], [1, 1],
-  ];
   return byFillRotation((_fill, rotation) => {
-    const t = table[rotation & 7] ?? [0, 1];
+    // The nose turns and pitches toward the rotation's page direction: each −1, 0 or 1.
+    const [dx, dy] = rotationDirection(rotation);
     const mirror = rotation >= 8 ? -1 : 1;
-    const turn = t[0] * mirror;
-    const frame = sum(scale(HEAD.noseUp, t[1]), scale(HEAD.turnRight, turn * 0.8));
+    const turn = Math.sign(dx);
+    const frame = sum(scale(HEAD.noseUp, Math.sign(dy)), scale(HEAD.turnRight, turn * 0.8));
     if (tilting) {
       const side = turn !== 0 ? Math.sign(turn) : -mirror;
       Object.assign(frame, sum(frame, scale(HEAD.tiltRight, 0.7 * side)));

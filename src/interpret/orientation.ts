@@ -13,10 +13,14 @@ export function pageAngle(rotation: number): { angle: number; mirrored: boolean 
   return { angle: ((mirrored ? -steps : steps) * Math.PI) / 4, mirrored };
 }
 
+/** The page's [x (the reader's right), y (up)] unit vector at `angle` counter-clockwise from up. */
+export function pageVector(angle: number): [x: number, y: number] {
+  return [-Math.sin(angle), Math.cos(angle)];
+}
+
 /** Page direction at `angle` (counter-clockwise from up) in a plane: wall (up = +Y) or floor (up = +Z). */
 export function pageDirection(angle: number, plane: 'wall' | 'floor'): Vec3 {
-  const right = -Math.sin(angle); // page x
-  const up = Math.cos(angle); // page y
+  const [right, up] = pageVector(angle);
   return plane === 'wall' ? [-right, up, 0] : [-right, 0, up];
 }
 

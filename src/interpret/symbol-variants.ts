@@ -1,6 +1,7 @@
 // What the face (./face-variants.ts) and body (./body-variants.ts) symbol readers share: a symbol's
 // fill·16 + rotation key, the page direction a rotation writes, and the sparse-frame arithmetic their
 // rows are expanded with.
+import { pageAngle, pageVector } from './orientation.ts';
 
 /** A sparse parameter id → value map, being built. */
 export type Frame = Record<number, number>;
@@ -28,11 +29,10 @@ function clean(v: number): number {
   return Object.is(r, -0) ? 0 : r;
 }
 
-/** Direction of rotation r on the page: 0…7 counter-clockwise in 45° steps from up, 8…15 mirrored. */
+/** Direction of rotation r on the page (pageAngle): 0…7 counter-clockwise in 45° steps from up, 8…15 mirrored. */
 export function rotationDirection(rotation: number): Dir {
-  const a = ((rotation & 7) * Math.PI) / 4;
-  const dx = -Math.sin(a) * (rotation >= 8 ? -1 : 1);
-  return [clean(dx), clean(Math.cos(a))];
+  const [dx, dy] = pageVector(pageAngle(rotation).angle);
+  return [clean(dx), clean(dy)];
 }
 
 /** Whole parameter units (never −0). */
