@@ -100,7 +100,11 @@ test('the page loads, reads and plays under its Content-Security-Policy without 
   await expect(page.locator('#signs li svg text.sym-line').first()).toBeVisible();
   const csp = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.getAttribute('content') ?? '');
   expect(csp).toContain("script-src 'self'");
-  expect(csp).not.toContain('unsafe-eval');
+  // JS eval stays forbidden; 'wasm-unsafe-eval' allows only compiling WebAssembly (three's meshopt
+  // decoder of the compact avatars), so the check is on whole source tokens.
+  const scriptSources = /script-src ([^;]*)/.exec(csp)?.[1]?.split(/\s+/) ?? [];
+  expect(scriptSources).not.toContain("'unsafe-eval'");
+  expect(scriptSources.filter((s) => s !== "'self'" && s !== "'wasm-unsafe-eval'")).toEqual([]);
   expect(csp).not.toContain('unsafe-inline');
   await page.getByRole('button', { name: 'Play' }).click();
   await expectNoScriptRan(page, dialogs);
