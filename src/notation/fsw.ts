@@ -1,6 +1,6 @@
 import { centredMax } from './box.ts';
 import { Report } from './diagnostic.ts';
-import { keyProblem, splitKey } from './iswa.ts';
+import { keyPrefixLength, keyProblem, splitKey } from './iswa.ts';
 import { MAX_SYMBOLS_PER_SIGN, MAX_TEXT_LENGTH, tooLong } from './limits.ts';
 import type { Lane, ParseResult, Sign, SignSymbol } from './types.ts';
 
@@ -132,11 +132,9 @@ class FswScanner {
   /** `S` + base + fill + rotation, syntax only. */
   private key(): string | undefined {
     const key = this.src.slice(this.pos, Math.min(this.pos + 6, this.end));
-    if (!splitKey(key)) {
-      // find the first offending character so the diagnostic points at it
-      const pattern = [/S/, /[123]/, /[0-9a-f]/, /[0-9a-f]/, /[0-5]/, /[0-9a-f]/];
-      let i = 0;
-      while (i < key.length && pattern[i]!.test(key[i]!)) i++;
+    const i = keyPrefixLength(key);
+    if (i < 6) {
+      // the diagnostic points at the first offending character
       this.pos += i;
       this.fail('a symbol key like S14c20');
       return undefined;

@@ -24,15 +24,23 @@ export interface KeyParts {
   rotation: number;
 }
 
-const KEY = /^S([123][0-9a-f]{2})([0-5])([0-9a-f])$/;
+/** The symbol key grammar, one pattern per character: `S`, base 1xx–3xx (hex), fill 0–5, rotation 0–f. */
+const KEY_GRAMMAR = [/S/, /[123]/, /[0-9a-f]/, /[0-9a-f]/, /[0-5]/, /[0-9a-f]/] as const;
+
+/** How many leading characters of `text` follow the key grammar: 6 for a key, else where it breaks.
+ * @example keyPrefixLength('S14c60') // → 4 (fill 6 is not a fill) */
+export function keyPrefixLength(text: string): number {
+  let i = 0;
+  while (i < KEY_GRAMMAR.length && i < text.length && KEY_GRAMMAR[i]!.test(text[i]!)) i++;
+  return i;
+}
 
 /** Splits a key without checking it is one of the valid ISWA symbols.
  * @example splitKey('S14c20') // → { base: 0x14c, fill: 2, rotation: 0 }
  * @example splitKey('S14c60') // → undefined (fill 6 is not a fill) */
 export function splitKey(key: string): KeyParts | undefined {
-  const m = KEY.exec(key);
-  if (!m) return undefined;
-  return { base: parseInt(m[1]!, 16), fill: parseInt(m[2]!, 16), rotation: parseInt(m[3]!, 16) };
+  if (key.length !== KEY_GRAMMAR.length || keyPrefixLength(key) !== KEY_GRAMMAR.length) return undefined;
+  return { base: parseInt(key.slice(1, 4), 16), fill: parseInt(key[4]!, 16), rotation: parseInt(key[5]!, 16) };
 }
 
 /** The key of a base, fill and rotation.
