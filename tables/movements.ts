@@ -305,8 +305,11 @@ export const CONTACTS: ReadonlyMap<number, ContactRow> = new Map<number, Contact
   [0x215, { kind: 'surface', count: 'single', between: true }],
 ]);
 
+/** What a dynamics or timing symbol says about its sign's movements (read in src/interpret/interpret.ts). */
+export type DynamicsMeaning = 'fast' | 'slow' | 'tense' | 'relaxed' | 'simultaneous' | 'simultaneous-alternating' | 'every-other-time' | 'gradual';
+
 /** Dynamics and timing S2F7–S2FE. `duration` is the paper's D where the symbol sets it. */
-export const DYNAMICS: ReadonlyMap<number, { readonly meaning: string; readonly duration?: 1 | 2 | 3 }> = new Map([
+export const DYNAMICS: ReadonlyMap<number, { readonly meaning: DynamicsMeaning; readonly duration?: 1 | 2 | 3 }> = new Map([
   [0x2f7, { meaning: 'fast', duration: 1 }],
   [0x2f8, { meaning: 'slow', duration: 3 }],
   [0x2f9, { meaning: 'tense' }],

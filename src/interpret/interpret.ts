@@ -1,5 +1,5 @@
 // Sign → SignPlan: the linguistic reading of one sign box, before any timing or joint.
-import { CONTACTS, DYNAMICS, MOVEMENTS } from '../../tables/movements.ts';
+import { CONTACTS, DYNAMICS, MOVEMENTS, type DynamicsMeaning } from '../../tables/movements.ts';
 import type { HAnimSiteName } from '../../tables/hanim-joints.ts';
 import { classify } from '../notation/iswa.ts';
 import type { Sign, SignSymbol } from '../notation/types.ts';
@@ -108,7 +108,7 @@ export function interpretSign(sign: Sign, body: BodyLandmarks): SignPlan {
     const near = (['r', 'l'] as const).filter((h) => plan.hands[h]).sort((a, b) => boxDistance(star, plan.hands[a]!.symbol) - boxDistance(star, plan.hands[b]!.symbol))[0];
     if (near) frame.starred.add(near);
   }
-  const dynamics: [SignSymbol, string, number | undefined][] = [];
+  const dynamics: [SignSymbol, DynamicsMeaning, number | undefined][] = [];
   for (const s of sign.symbols) {
     const movement = MOVEMENTS.get(s.base);
     if (movement) {
@@ -137,11 +137,29 @@ export function interpretSign(sign: Sign, body: BodyLandmarks): SignPlan {
       continue;
     }
     if (duration) plan.duration = duration;
-    if (meaning === 'tense' || meaning === 'relaxed' || meaning === 'gradual') plan.easing = meaning;
-    if (meaning === 'simultaneous-alternating') plan.alternation = 'alternating';
-    if (meaning === 'every-other-time') plan.alternation = 'uneven';
-    if (meaning === 'simultaneous' && plan.movements.every((m) => m.hands.length < 2) && plan.movements.length < 2) {
-      plan.notAnimated.push({ key: s.key, reason: 'simultaneous: only one hand moves, so there is nothing to synchronise' });
+    // Every meaning is handled here (a new one fails to compile at `never`).
+    switch (meaning) {
+      case 'fast':
+      case 'slow':
+        break; // the duration above
+      case 'tense':
+      case 'relaxed':
+      case 'gradual':
+        plan.easing = meaning;
+        break;
+      case 'simultaneous-alternating':
+        plan.alternation = 'alternating';
+        break;
+      case 'every-other-time':
+        plan.alternation = 'uneven';
+        break;
+      case 'simultaneous':
+        if (plan.movements.every((m) => m.hands.length < 2) && plan.movements.length < 2) {
+          plan.notAnimated.push({ key: s.key, reason: 'simultaneous: only one hand moves, so there is nothing to synchronise' });
+        }
+        break;
+      default:
+        meaning satisfies never;
     }
   }
   if (plan.movements.some((m) => m.row.alternating) && plan.alternation === 'together') plan.alternation = 'alternating';
