@@ -24,7 +24,7 @@ import { BAPS, BAP_COMPOSITION, BAP_UNITS } from '../../tables/bap.ts';
 import { HANIM_JOINTS, HANIM_SITES, type HAnimJointName } from '../../tables/hanim-joints.ts';
 import type { JointBaps } from '../kinematics/bap-rotation.ts';
 import { drivesRow, jointDrivers } from '../kinematics/joint-drivers.ts';
-import type { Skeleton } from '../kinematics/skeleton.ts';
+import { chainDepth, type Skeleton } from '../kinematics/skeleton.ts';
 import type { Vec3 } from '../kinematics/vec.ts';
 import { BAP_COUNT, FAP_COUNT, type FbaClip } from '../mpeg4/clip.ts';
 import { fapJoints, fapMorphs, frameMorphWeightsInto } from './fap-morphs.ts';
@@ -257,11 +257,7 @@ export function bindAvatar(scene: Object3D, profile: AvatarProfile, options: Bin
     });
   }
   const parentJoint = new Map(profile.joints.map((j) => [j.name, j.parent]));
-  const jointDepth = (name: string) => {
-    let d = 0;
-    for (let at: string | null | undefined = name; at; at = parentJoint.get(at)) d++;
-    return d;
-  };
+  const jointDepth = (name: string) => chainDepth(name, (n) => parentJoint.get(n));
   const nameOfIndex = new Map([...nodeIndex].map(([k, v]) => [v, k]));
   chains.sort((a, b) => jointDepth(nameOfIndex.get(a.j)!) - jointDepth(nameOfIndex.get(b.j)!));
 

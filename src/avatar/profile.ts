@@ -1,7 +1,7 @@
 // The avatar profile (public/avatars/<name>.json) as plain data, and the skeleton synthesis aims
 // with. Pure: no three.js, so synthesis in the Worker and in Node uses the same numbers as the scene.
 import { HANIM_JOINTS, HANIM_SITES, type HAnimJointName, type HAnimSiteName } from '../../tables/hanim-joints.ts';
-import type { Skeleton, SkeletonJoint, SkeletonSite, SiteTwist } from '../kinematics/skeleton.ts';
+import { upTheChain, type Skeleton, type SkeletonJoint, type SkeletonSite, type SiteTwist } from '../kinematics/skeleton.ts';
 import { sub, unit, type Vec3 } from '../kinematics/vec.ts';
 
 export interface ProfileJoint {
@@ -91,10 +91,7 @@ export interface AvatarProfile {
  */
 export function skeletonFromProfile(profile: AvatarProfile): Skeleton {
   const byName = new Map(profile.joints.map((j) => [j.name, j]));
-  const hanimAncestor = (name: string | null): string | null => {
-    for (let at = name; at; at = byName.get(at)?.parent ?? null) if (byName.get(at)?.hanim11) return at;
-    return null;
-  };
+  const hanimAncestor = (name: string | null): string | null => upTheChain(name, (n) => byName.get(n)?.parent, (n) => Boolean(byName.get(n)?.hanim11));
   // Order parents before children by depth-first walk from the root.
   const children = new Map<string | null, ProfileJoint[]>();
   for (const j of profile.joints) {

@@ -4,7 +4,7 @@
 // can be posted to the Worker, where the exporters run.
 import type { AvatarProfile } from '../avatar/profile.ts';
 import { skeletonFromProfile } from '../avatar/profile.ts';
-import type { Skeleton } from '../kinematics/skeleton.ts';
+import { upTheChain, type Skeleton } from '../kinematics/skeleton.ts';
 
 /** One drawable part: a triangle list with one material. */
 export interface MeshPart {
@@ -124,14 +124,11 @@ export function avatarData(avatar: AvatarLike): AvatarData {
   // (twist helpers move with the joint above them).
   const byNode = new Map(profile.joints.map((j) => [j.node, j]));
   const byName = new Map(profile.joints.map((j) => [j.name, j]));
+  const hanim11 = (name: string) => byName.get(name)?.hanim11;
   const jointOfNode = (node: SceneObject | null): number => {
     for (let at = node; at; at = at.parent) {
-      let pj = byNode.get(at.name);
-      while (pj) {
-        const i = pj.hanim11 ? jointIndex.get(pj.hanim11) : undefined;
-        if (i !== undefined) return i;
-        pj = pj.parent ? byName.get(pj.parent) : undefined;
-      }
+      const found = upTheChain(byNode.get(at.name)?.name, (n) => byName.get(n)?.parent, (n) => jointIndex.has(hanim11(n) ?? ''));
+      if (found) return jointIndex.get(hanim11(found)!)!;
     }
     return 0;
   };

@@ -11,6 +11,7 @@ import { HANIM_JOINTS, type HAnimJointName } from '../../tables/hanim-joints.ts'
 import { JOINT_BAPS, jointRotation, type JointBaps } from './bap-rotation.ts';
 import { axisAngle, mul, IDENTITY, type Quat } from './quat.ts';
 import { type Vec3 } from './vec.ts';
+import { chainDepth, upTheChain } from './skeleton.ts';
 
 /** The BAP sets one present joint composes: before · own · after. */
 export interface JointDriver {
@@ -33,12 +34,7 @@ export interface JointDrivers {
 const FOLD_INTO_CHILDREN = /^(sacroiliac|[lr]_(index|middle|ring|pinky)0)$/;
 const DROP_WHEN_MISSING = /^[lr]_metatarsal$/;
 const PARENT = HANIM_JOINTS as Record<string, { parent: string | null }>;
-
-function depth(name: HAnimJointName): number {
-  let d = 0;
-  for (let at: string | null = name; at; at = PARENT[at]?.parent ?? null) d++;
-  return d;
-}
+const hanimParent = (name: string) => PARENT[name]?.parent;
 
 /**
  * The drivers of the joints an avatar has. Example: an avatar without vl1…vl5 has the sacroiliac's
@@ -56,7 +52,7 @@ export function jointDrivers(present: ReadonlySet<HAnimJointName>): JointDrivers
   };
   const folded: HAnimJointName[] = [];
   const dropped: HAnimJointName[] = [];
-  const sorted = [...JOINT_BAPS.values()].sort((a, b) => depth(a.joint) - depth(b.joint));
+  const sorted = [...JOINT_BAPS.values()].sort((a, b) => chainDepth(a.joint, hanimParent) - chainDepth(b.joint, hanimParent));
   for (const baps of sorted) {
     if (present.has(baps.joint)) {
       driverOf(baps.joint).own = baps;
@@ -74,8 +70,7 @@ export function jointDrivers(present: ReadonlySet<HAnimJointName>): JointDrivers
         continue;
       }
     }
-    let at: string | null = HANIM_JOINTS[baps.joint].parent;
-    while (at && !present.has(at as HAnimJointName)) at = PARENT[at]?.parent ?? null;
+    const at = upTheChain(HANIM_JOINTS[baps.joint].parent, hanimParent, (j) => present.has(j as HAnimJointName));
     if (at) {
       driverOf(at as HAnimJointName).after.push(baps);
       folded.push(baps.joint);

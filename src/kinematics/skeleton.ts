@@ -85,6 +85,23 @@ export function forwardKinematics(skeleton: Skeleton, local: readonly (Readonly<
   return { rotation, position };
 }
 
+/** A named joint's parent (an H-Anim table's, a profile's), null or undefined above the root. */
+export type ParentOf = (name: string) => string | null | undefined;
+
+/** The first of `name` and its ancestors, nearest first, that `test` accepts; null when none does.
+ * Example: upTheChain('l_index3', hanimParent, (j) => present.has(j)) → the nearest present joint */
+export function upTheChain(name: string | null | undefined, parentOf: ParentOf, test: (name: string) => boolean): string | null {
+  for (let at = name; at; at = parentOf(at)) if (test(at)) return at;
+  return null;
+}
+
+/** How many joints `name` and its ancestors are (the root: 1). */
+export function chainDepth(name: string | null | undefined, parentOf: ParentOf): number {
+  let d = 0;
+  for (let at = name; at; at = parentOf(at)) d++;
+  return d;
+}
+
 /** The given joints and all their ancestors, parents first: what forwardKinematics(…, only) needs
  * to place them. Example: ancestry(skeleton, [r_shoulder]) → [HumanoidRoot, vl5, …, r_shoulder] */
 export function ancestry(skeleton: Skeleton, joints: readonly number[]): number[] {
