@@ -3,10 +3,12 @@
 // the CMU Pronouncing Dictionary, loaded only when mouthing is on); Greek words are read by the
 // letter-to-sound rules of tables/greek-letter-to-sound.ts.
 //
-// Timing: a sign's visemes share its frames [start, end) evenly. Within a viseme's share the mouth
-// holds it for the first half and blends into the next viseme over the second half (viseme_select1 =
-// this one, viseme_select2 = the next, viseme_blend from 63 down to 0); the last one blends into
-// viseme 0 (no shape). Frames outside the signs send no viseme (viseme_select1 = −1).
+// Timing: a sign's visemes share its mouthing window evenly (mouthingWindow: the sign's frames, lengthened
+// into its hold and then into the transition before it until each viseme has VISEME_SECONDS, never past
+// the middle of the gap to a neighbouring sign). Within a viseme's share the mouth holds it for the first
+// half and blends into the next viseme over the second half (viseme_select1 = this one, viseme_select2 =
+// the next, viseme_blend from 63 down to 0); the last one blends into viseme 0 (no shape). Frames outside
+// the windows send no viseme (viseme_select1 = −1).
 import type { FbaClip } from '../mpeg4/clip.ts';
 import type { Diagnostic } from '../diagnostic.ts';
 import type { Sign } from '../notation/types.ts';
@@ -93,6 +95,28 @@ export function wordVisemes(word: string, options: MouthingOptions): number[] | 
   return p === undefined ? null : arpabetVisemes(p);
 }
 
+/** Seconds of the window each viseme gets at least: 10 visemes a second, about the rate of spoken
+ * phones (12–15/s in conversation) slowed as mouthing with a sign is; at 25 fps, 2.5 frames a viseme.
+ * Without it a sign held still (ASL MY: 2 frames of movement) would flash its word in 80 ms. */
+export const VISEME_SECONDS = 0.1;
+
+/**
+ * The frames [start, end) over which span i mouths n visemes: the sign's own frames, lengthened to
+ * n · VISEME_SECONDS — first forward into its hold, then back into the transition before it — but never
+ * past the middle of the gap to the neighbouring sign's span (nor the clip's ends), so windows never overlap.
+ * Example: 3 visemes at 25 fps need 8 frames; a span [10, 12) whose next sign starts at 40 → [10, 18).
+ */
+export function mouthingWindow(clip: Pick<FbaClip, 'spans' | 'frameCount' | 'frameRate'>, i: number, n: number): [number, number] {
+  const spans = clip.spans;
+  const span = spans[i]!;
+  const lo = i === 0 ? 0 : Math.ceil((spans[i - 1]!.end + span.start) / 2);
+  const hi = i === spans.length - 1 ? clip.frameCount : Math.floor((span.end + spans[i + 1]!.start) / 2);
+  const need = Math.ceil(n * VISEME_SECONDS * clip.frameRate);
+  const start = Math.max(lo, span.start);
+  const end = Math.min(hi, Math.max(span.end, start + need));
+  return [Math.max(lo, Math.min(start, end - need)), end];
+}
+
 /**
  * Writes the viseme track of the signs' glosses into the clip (clip.visemes, FAP 1 masked) over the
  * clip's sign spans. Words it cannot pronounce add a 'mouthing.unknown-word' warning and are skipped;
@@ -107,9 +131,9 @@ export function addMouthing(clip: FbaClip, signs: readonly Sign[], options: Mout
   for (let f = 0; f < F; f++) track[f * VISEME_STRIDE] = -1;
   const diagnostics: Diagnostic[] = [];
   let any = false;
-  for (const span of clip.spans) {
+  clip.spans.forEach((span, i) => {
     const sign = signs[span.sign];
-    if (!sign?.gloss || roles?.[span.sign] === 'letter') continue;
+    if (!sign?.gloss || roles?.[span.sign] === 'letter') return;
     const visemes: number[] = [];
     const unknown: string[] = [];
     for (const w of glossWords(sign.gloss)) {
@@ -126,9 +150,8 @@ export function addMouthing(clip: FbaClip, signs: readonly Sign[], options: Mout
       const more = unknown.length > MAX_NAMED ? ` and ${unknown.length - MAX_NAMED} more` : '';
       diagnostics.push({ severity: 'warning', code: 'mouthing.unknown-word', sign: span.sign, message: `${named}${more} cannot be pronounced (no letter-to-sound rule, or not in the pronouncing dictionary); they are not mouthed` });
     }
-    const start = Math.max(0, span.start);
-    const end = Math.min(F, span.end);
-    if (visemes.length === 0 || end <= start) continue;
+    const [start, end] = mouthingWindow(clip, i, visemes.length);
+    if (visemes.length === 0 || end <= start) return;
     any = true;
     const share = (end - start) / visemes.length;
     for (let f = start; f < end; f++) {
@@ -141,7 +164,7 @@ export function addMouthing(clip: FbaClip, signs: readonly Sign[], options: Mout
       track[at + 2] = Math.round(63 * Math.min(1, 2 - 2 * frac));
       track[at + 3] = 0;
     }
-  }
+  });
   clip.diagnostics.push(...diagnostics);
   if (!any) return;
   clip.visemes = track;

@@ -2,7 +2,7 @@
 // Dictionary, timed over the sign's frames, carried by the clip and its .fap file, shown on the face.
 import { describe, expect, it } from 'vitest';
 import { dictionary } from 'cmu-pronouncing-dictionary';
-import { addMouthing, arpabetVisemes, englishWords, glossWords, greekVisemes, MOUTHING_BY_DEFAULT } from '../../../src/interpret/mouthing.ts';
+import { addMouthing, arpabetVisemes, englishWords, glossWords, greekVisemes, mouthingWindow, MOUTHING_BY_DEFAULT, VISEME_SECONDS } from '../../../src/interpret/mouthing.ts';
 import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import { parseNotation } from '../../../src/notation/index.ts';
 import { decodeFap, encodeFap } from '../../../src/mpeg4/fap-file.ts';
@@ -53,12 +53,18 @@ describe('the viseme track in the clip', () => {
     expect(clip.fapMask[0]).toBe(0);
   });
 
-  it("each sign's visemes in order over its frames, none outside the signs, the last blending to none", () => {
+  it("each sign's visemes in order over its window, none outside the windows, the last blending to none", () => {
     const signs = signsWith('καλημέρα', 'hello');
     const clip = synthesize(signs, { mouthing: { pronunciations: pron(englishWords(signs)) } });
     expect(clip.fapMask[0]).toBe(1);
     const track = clip.visemes!;
-    const [a, b] = clip.spans;
+    const [wa, wb] = [mouthingWindow(clip, 0, 8), mouthingWindow(clip, 1, 4)];
+    const [a, b] = [{ start: wa[0], end: wa[1] }, { start: wb[0], end: wb[1] }];
+    // The windows start with their signs, do not overlap, and give each viseme its time.
+    expect([a.start, b.start]).toEqual([clip.spans[0]!.start, clip.spans[1]!.start]);
+    expect(a.end).toBeLessThanOrEqual(b.start);
+    expect(a.end - a.start).toBeGreaterThanOrEqual(8 * VISEME_SECONDS * clip.frameRate);
+    expect(b.end - b.start).toBeGreaterThanOrEqual(4 * VISEME_SECONDS * clip.frameRate);
     expect(runs(select1(track, a!.start, a!.end))).toEqual(greekVisemes('καλημέρα'));
     expect(runs(select1(track, b!.start, b!.end))).toEqual(arpabetVisemes(dictionary.hello!));
     expect(select1(track, 0, a!.start).every((s) => s === -1)).toBe(true);
@@ -70,14 +76,31 @@ describe('the viseme track in the clip', () => {
     expect(clip.diagnostics.filter((d) => d.code.startsWith('mouthing'))).toEqual([]);
   });
 
+  it('a sign held still mouths its word over its hold: every viseme at least VISEME_SECONDS, within its share of the clip', () => {
+    // ASL MY (the bundled lexicon's row): the flat hand touches the chest — a short sign, then its hold.
+    const signs = [{ ...parseNotation('M518x530S15a00494x500S20500484x492').signs[0]!, gloss: 'my' }, signsWith('hello')[0]!];
+    const clip = synthesize(signs, { mouthing: { pronunciations: pron(['my']) } });
+    const visemes = arpabetVisemes(dictionary.my!)!;
+    const span = clip.spans[0]!;
+    const [start, end] = mouthingWindow(clip, 0, visemes.length);
+    expect(start).toBe(span.start);
+    expect(end - start).toBe(Math.ceil(visemes.length * VISEME_SECONDS * clip.frameRate));
+    expect(end).toBeLessThanOrEqual((span.end + clip.spans[1]!.start) / 2);
+    const track = select1(clip.visemes!, start, end);
+    expect(runs(track)).toEqual(visemes);
+    // Each viseme holds for at least two frames at 25 fps.
+    for (const v of visemes) expect(track.filter((x) => x === v).length).toBeGreaterThanOrEqual(2);
+    expect(select1(clip.visemes!, end, clip.spans[1]!.start).every((s) => s === -1)).toBe(true);
+  });
+
   it('a word it cannot pronounce is left unmouthed with a warning; the others are mouthed', () => {
     const signs = signsWith('zzqx hello');
     const clip = synthesize(signs, { mouthing: { pronunciations: pron(englishWords(signs)) } });
     expect(clip.diagnostics.filter((d) => d.code === 'mouthing.unknown-word').map((d) => [d.sign, d.message])).toEqual([
       [0, '"zzqx" cannot be pronounced (not in the pronouncing dictionary); it is not mouthed'],
     ]);
-    const s = clip.spans[0]!;
-    expect(runs(select1(clip.visemes!, s.start, s.end))).toEqual(arpabetVisemes(dictionary.hello!));
+    const [from, to] = mouthingWindow(clip, 0, arpabetVisemes(dictionary.hello!)!.length);
+    expect(runs(select1(clip.visemes!, from, to))).toEqual(arpabetVisemes(dictionary.hello!));
     // A long gloss of unknown words: one warning for the sign, naming the first five.
     const long = synthesize(signsWith(Array.from({ length: 12 }, (_, i) => `qq${'x'.repeat(i + 1)}`).join(' ')), { mouthing: {} });
     expect(long.diagnostics.filter((d) => d.code === 'mouthing.unknown-word').map((d) => [d.sign, d.message])).toEqual([
