@@ -6,8 +6,7 @@
 import type { SignSymbol } from '../notation/types.ts';
 import { BODY_RANGE } from '../../tables/body-symbols.ts';
 import { BODY_SYMBOLS, type BodySymbolRow } from './body-variants.ts';
-import { variantKey } from './symbol-variants.ts';
-import { mergeTracks, type NotAnimated, type Track } from './face.ts';
+import { mergeTracks, symbolVariant, type NotAnimated, type Track } from './face.ts';
 
 export interface BodyResult {
   keyframes: { bap: Map<number, number> }[];
@@ -28,24 +27,8 @@ export function bodyKeyframes(symbols: readonly SignSymbol[]): BodyResult {
   const tracks: Track[] = [];
   for (const sym of symbols) {
     if (!isBodyBase(sym.base)) continue;
-    const row = ROWS.get(sym.base);
-    if (!row) {
-      notAnimated.push({ key: sym.key, reason: 'base not in the body table' });
-      continue;
-    }
-    if (row.status === 'not-animated') {
-      notAnimated.push({ key: sym.key, reason: row.reading });
-      continue;
-    }
-    let frames = row.variants.get(variantKey(sym.fill, sym.rotation));
-    if (!frames) {
-      frames = row.variants.get(variantKey(0, 0));
-      notes.push(`${sym.key}: fill ${sym.fill} rotation ${sym.rotation} not in the table, read as fill 0 rotation 0`);
-    }
-    if (!frames) {
-      notAnimated.push({ key: sym.key, reason: 'no table entry for this fill and rotation' });
-      continue;
-    }
+    const frames = symbolVariant(sym, ROWS, 'body', notAnimated, notes);
+    if (!frames) continue;
     tracks.push({ key: sym.key, fap: [], bap: [...frames] });
   }
   return { keyframes: mergeTracks(tracks, notes).map((k) => ({ bap: k.bap })), notAnimated, notes };

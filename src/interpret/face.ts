@@ -109,6 +109,36 @@ export function mergeTracks(tracks: readonly Track[], notes: string[]): ParamKey
   return merged;
 }
 
+/**
+ * The variant a symbol reads in its row (`rows` keyed by base) for its fill and rotation, shared by
+ * the face and body readers. A base without a row, a not-animated row, or no variant at all goes to
+ * notAnimated; a fill and rotation the row lacks falls back to fill 0 rotation 0, with a note.
+ */
+export function symbolVariant<V>(
+  sym: SignSymbol,
+  rows: ReadonlyMap<number, { readonly status: string; readonly reading: string; readonly variants: ReadonlyMap<number, V> }>,
+  table: 'face' | 'body',
+  notAnimated: NotAnimated[],
+  notes: string[],
+): V | undefined {
+  const row = rows.get(sym.base);
+  if (!row) {
+    notAnimated.push({ key: sym.key, reason: `base not in the ${table} table` });
+    return undefined;
+  }
+  if (row.status === 'not-animated') {
+    notAnimated.push({ key: sym.key, reason: row.reading });
+    return undefined;
+  }
+  let variant = row.variants.get(variantKey(sym.fill, sym.rotation));
+  if (!variant) {
+    variant = row.variants.get(variantKey(0, 0));
+    notes.push(`${sym.key}: fill ${sym.fill} rotation ${sym.rotation} not in the table, read as fill 0 rotation 0`);
+  }
+  if (!variant) notAnimated.push({ key: sym.key, reason: 'no table entry for this fill and rotation' });
+  return variant;
+}
+
 /** FAP (and head BAP) key frames of the head and face symbols of one sign; other symbols are ignored. */
 export function faceKeyframes(symbols: readonly SignSymbol[]): FaceResult {
   const notAnimated: NotAnimated[] = [];
@@ -116,24 +146,8 @@ export function faceKeyframes(symbols: readonly SignSymbol[]): FaceResult {
   const tracks: Track[] = [];
   for (const sym of symbols) {
     if (!isFaceBase(sym.base)) continue;
-    const row = ROWS.get(sym.base);
-    if (!row) {
-      notAnimated.push({ key: sym.key, reason: 'base not in the face table' });
-      continue;
-    }
-    if (row.status === 'not-animated') {
-      notAnimated.push({ key: sym.key, reason: row.reading });
-      continue;
-    }
-    let variant = row.variants.get(variantKey(sym.fill, sym.rotation));
-    if (!variant) {
-      variant = row.variants.get(variantKey(0, 0));
-      notes.push(`${sym.key}: fill ${sym.fill} rotation ${sym.rotation} not in the table, read as fill 0 rotation 0`);
-    }
-    if (!variant) {
-      notAnimated.push({ key: sym.key, reason: 'no table entry for this fill and rotation' });
-      continue;
-    }
+    const variant = symbolVariant(sym, ROWS, 'face', notAnimated, notes);
+    if (!variant) continue;
     let fap = variant.frames.map((f) => f.fap);
     if (variant.side === 'position') {
       const side = sideFromPosition(sym, symbols);
