@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { warmUpApp } from './warm-up.ts';
+import { warmUpApp, stubViteClient } from './warm-up.ts';
 
 // The app end to end. Time is Playwright's fake clock: playback advances from performance.now()
 // in requestAnimationFrame, so runFor() plays the clip as fast as SwiftShader can draw it, and
@@ -20,13 +20,11 @@ declare global {
 
 test.use({ viewport: { width: 1280, height: 1000 } });
 
-// Other work edits src/ while these tests run; Vite's client would then reload the page midway.
-// The pages here load no module that needs it (CSS comes from a <link>), so it is stubbed out.
-const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
-export const updateStyle = () => {}; export const removeStyle = () => {}; export const injectQuery = (u) => u;`;
+// Vite's client is stubbed out (stubViteClient): the pages here load no module that needs it (CSS
+// comes from a <link>).
 
 async function open(page: Page, path = '/', { clock = true } = {}) {
-  await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
+  await stubViteClient(page);
   await page.addInitScript(() => {
     // Every app test also checks the page's Content-Security-Policy: any violation fails it (afterEach).
     window.__cspViolations = [];

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { warmUpApp } from './warm-up.ts';
+import { pauseClockSoon, settled, stubViteClient, warmUpApp } from './warm-up.ts';
 
 // What the viewer frames. The front preset frames the signing space — the head, both elbows and the
 // signing hands — so the hands are large, at a size that keeps the mouth readable (face.spec.ts): it
@@ -17,8 +17,6 @@ import { warmUpApp } from './warm-up.ts';
 test.use({ viewport: { width: 1280, height: 1000 } });
 
 const HAND_SPAN = 0.19; // of the view's height
-const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
-export const updateStyle = () => {}; export const removeStyle = () => {}; export const injectQuery = (u) => u;`;
 
 // ASL "father" (the thumb of the open hand at the forehead) and a two-handed sign at the chest
 // with both elbows out: flat hands, palms toward the signer and fingers up, moving apart 14 cm.
@@ -26,22 +24,12 @@ const FATHER = 'AS14c20S20600S30007M539x518S30007482x483S14c20516x468S20600491x4
 const WIDE = 'M560x560S2ff00482x483S15a00520x530S15a08455x530S22c06540x550S22c12440x550';
 
 async function open(page: Page, fsw: string) {
-  // Other work edits src/ while these tests run; Vite's client would then reload the page midway.
-  await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
+  await stubViteClient(page);
   await page.clock.install();
   await page.goto(`/#fsw=${encodeURIComponent(fsw)}`);
   await page.waitForFunction(() => document.body.dataset.clip !== undefined && window.__app?.jointPosition('r_wrist') !== null, null, { timeout: 30_000 });
   await expect.poll(() => page.evaluate(() => window.__app.playback.clip?.spans.length ?? 0), { timeout: 30_000 }).toBeGreaterThan(0);
-  // Pause the page's (fake) clock a little ahead of its now; on a busy machine that moment may pass
-  // before the call arrives, so it is asked again from the new now.
-  for (let tries = 0; ; tries++) {
-    try {
-      await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 2000);
-      break;
-    } catch (error) {
-      if (tries === 3) throw error;
-    }
-  }
+  await pauseClockSoon(page);
 }
 
 async function show(page: Page, preset: 'Front' | 'Side' | 'Hands', frame: number) {
@@ -95,18 +83,6 @@ async function figureRows(page: Page): Promise<{ top: number; bottom: number; he
     const scale = view.clientHeight / copy.height;
     return { top: top * scale, bottom: bottom * scale, height: view.clientHeight };
   });
-}
-
-/** Waits until the app's clip stays the same for 1.5 s of real time: a change of avatar may be
- * followed by another synthesis, whose new clip would show frame 0 (the rest pose) after a seek. */
-async function settled(page: Page) {
-  let id = await page.evaluate(() => document.body.dataset.clip);
-  for (let tries = 0; tries < 20; tries++) {
-    await page.waitForTimeout(1500);
-    const now = await page.evaluate(() => document.body.dataset.clip);
-    if (now === id) return;
-    id = now;
-  }
 }
 
 test.beforeAll(({ browser }) => warmUpApp(browser));

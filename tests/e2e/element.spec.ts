@@ -3,6 +3,7 @@ import { execFileSync } from 'node:child_process';
 import { expect, test, type Page } from '@playwright/test';
 import { createRequire } from 'node:module';
 import { decodeBap } from '../../src/mpeg4/bap-file.ts';
+import { stubViteClient } from './warm-up.ts';
 
 // <signing-avatar> on the example dictionary page, loaded as a dictionary site would: the built
 // dist/element/signing-avatar.js from one script tag, under the app's strict CSP. Time is
@@ -34,11 +35,9 @@ test.beforeAll(() => {
 // required; the types are the package's own.
 const { fsw2swu } = createRequire(import.meta.url)('@sutton-signwriting/core/convert') as typeof import('@sutton-signwriting/core/convert');
 
-const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
-export const updateStyle = () => {}; export const removeStyle = () => {}; export const injectQuery = (u) => u;`;
 
 async function open(page: Page, query = '') {
-  await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
+  await stubViteClient(page);
   await page.addInitScript((types) => {
     window.__csp = [];
     document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));

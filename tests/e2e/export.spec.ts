@@ -1,16 +1,14 @@
 import { expect, test, type Page } from '@playwright/test';
+import { stubViteClient } from './warm-up.ts';
 
 // The exported files read back by real readers in Chromium: VRML97 in the x_ite browser.
 
 const DEG = Math.PI / 180;
 const angle = (a: number[], b: number[]) => 2 * Math.acos(Math.min(1, Math.abs(a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]! + a[3]! * b[3]!)));
 
-// Other work edits src/ while these tests run; Vite's client would then reload the page midway.
-const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
-export const updateStyle = () => {}; export const removeStyle = () => {}; export const injectQuery = (u) => u;`;
 
 async function open(page: Page, query = ''): Promise<void> {
-  await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
+  await stubViteClient(page);
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(`/tests/e2e/harness/x3d.html${query}`);
@@ -184,7 +182,7 @@ test.describe('Save as in the app', () => {
   test.setTimeout(180_000);
 
   async function openApp(page: Page, text = 'hello my') {
-    await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
+    await stubViteClient(page);
     await page.goto(`/#text=${encodeURIComponent(text)}`);
     await page.waitForFunction(() => document.body.dataset.clip !== undefined && window.__app?.jointPosition('r_wrist') != null, null, { timeout: 90_000 });
   }

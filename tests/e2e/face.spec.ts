@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { writeFileSync, mkdirSync } from 'node:fs';
-import { warmUpApp } from './warm-up.ts';
+import { pauseClockSoon, settled, stubViteClient, warmUpApp } from './warm-up.ts';
 
 // The face as a viewer sees it, rendered by the app in Chromium. For a representative set of head and
 // face symbols (one per part: eyebrows, eyes, gaze, cheeks, nose, mouth, teeth, tongue, breath, head
@@ -10,8 +10,6 @@ import { warmUpApp } from './warm-up.ts';
 // in a 640 px tall view in the Face, Hands and default signing (Front) views, on both avatars. A contact sheet of the faces goes to test-results/screens/face-symbols.png.
 
 test.use({ viewport: { width: 1280, height: 1000 } });
-const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
-export const updateStyle = () => {}; export const removeStyle = () => {}; export const injectQuery = (u) => u;`;
 
 /** Symbol (fill 0, rotation 0 unless given), what it is, and the sites whose picture region must change. */
 const SYMBOLS: { key: string; what: string; sites: string[]; half?: number }[] = [
@@ -32,18 +30,11 @@ const SYMBOLS: { key: string; what: string; sites: string[]; half?: number }[] =
 ];
 
 async function open(page: Page, hash: string) {
-  await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
+  await stubViteClient(page);
   await page.clock.install();
   await page.goto(`/${hash}`);
   await page.waitForFunction(() => document.body.dataset.clip !== undefined && window.__app?.jointPosition('mouth') !== null, null, { timeout: 30_000 });
-  for (let tries = 0; ; tries++) {
-    try {
-      await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 2000);
-      break;
-    } catch (error) {
-      if (tries === 3) throw error;
-    }
-  }
+  await pauseClockSoon(page);
 }
 
 /** Types notation into the editor and waits for its clip (the editor reads 150 ms after typing). */
@@ -134,18 +125,6 @@ const mouthWidth = async (page: Page) => {
   const p = await project(page, ['l_mouth_corner', 'r_mouth_corner']);
   return Math.hypot(p.l_mouth_corner![0] - p.r_mouth_corner![0], p.l_mouth_corner![1] - p.r_mouth_corner![1]);
 };
-
-/** Waits until the app's clip stays the same for 1.5 s of real time: a change of avatar may be
- * followed by another synthesis, whose new clip would show frame 0 (the rest pose) after a seek. */
-async function settled(page: Page) {
-  let id = await page.evaluate(() => document.body.dataset.clip);
-  for (let tries = 0; tries < 20; tries++) {
-    await page.waitForTimeout(1500);
-    const now = await page.evaluate(() => document.body.dataset.clip);
-    if (now === id) return;
-    id = now;
-  }
-}
 
 test.beforeAll(({ browser }) => warmUpApp(browser));
 

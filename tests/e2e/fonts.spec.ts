@@ -1,14 +1,11 @@
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import { warmUpApp } from './warm-up.ts';
+import { warmUpApp, stubViteClient } from './warm-up.ts';
 
 // The SignWriting fonts on demand (src/app/fonts.ts, public/fonts/): the app fetches the WOFF2
 // chunks of the symbols it shows and nothing else — no whole TTF — after the avatar is drawn, and
 // the chunks draw the same pixels as the TTFs they were cut from.
 
-// Other work edits src/ while these tests run; Vite's client would then reload the page midway.
-const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
-export const updateStyle = () => {}; export const removeStyle = () => {}; export const injectQuery = (u) => u;`;
 const TTF_DIR = 'node_modules/@sutton-signwriting/font-ttf/font';
 
 interface FontRequest {
@@ -25,7 +22,7 @@ test.afterEach(() => expect(refused).toEqual([]));
 
 /** Opens the app and records every font file it fetches, with its body size. */
 async function openRecording(page: Page, path: string): Promise<FontRequest[]> {
-  await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
+  await stubViteClient(page);
   const fonts: Promise<FontRequest>[] = [];
   page.on('response', (r) => {
     if (/\.(woff2|ttf|otf|woff)(\?|$)/.test(r.url())) fonts.push(r.body().then((b) => ({ url: r.url(), bytes: b.length })));

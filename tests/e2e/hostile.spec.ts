@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { stubViteClient } from './warm-up.ts';
 
 // Issue 16: a hostile dictionary must not run script — not when its gloss is typed, not after a
 // reload, not in a fresh tab opening #text=<gloss> — and the page's Content-Security-Policy is
@@ -10,10 +11,6 @@ declare global {
     __csp: string[];
   }
 }
-
-// Other work edits src/ while these tests run; Vite's client would reload the page midway.
-const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
-export const updateStyle = () => {}; export const removeStyle = () => {}; export const injectQuery = (u) => u;`;
 
 const HOSTILE_SPML = `<?xml version="1.0" encoding="UTF-8"?>
 <spml root="http://example.org" type="sgn" puddle="66">
@@ -34,7 +31,7 @@ async function open(page: Page, path: string) {
     dialogs.push(d.message());
     void d.dismiss();
   });
-  await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
+  await stubViteClient(page);
   await page.addInitScript(() => {
     window.__csp = [];
     document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI} ${e.sample}`));

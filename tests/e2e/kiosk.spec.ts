@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { stubViteClient } from './warm-up.ts';
 
 // Kiosk mode on a touch screen, portrait and landscape. Time is Playwright's clock: the idle timer
 // (?idle=10 s here) and playback advance only by runFor.
@@ -9,11 +10,9 @@ declare global {
   }
 }
 
-const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
-export const updateStyle = () => {}; export const removeStyle = () => {}; export const injectQuery = (u) => u;`;
 
 async function open(page: Page) {
-  await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
+  await stubViteClient(page);
   await page.addInitScript(() => {
     window.__csp = [];
     document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { warmUpApp } from './warm-up.ts';
+import { warmUpApp, stubViteClient } from './warm-up.ts';
 
 // Issue 13, as an order of events, never as wall time (the speed numbers are bench/site.ts's):
 // the avatar is drawn before the page asks for what the first view does not need, and a change that
@@ -10,16 +10,9 @@ const HELLO = 'M518x529S14c20481x471S27106503x489';
 const TWO = 'M518x529S14c20481x471S27106503x489 M546x519S2ff00482x483S15a20500x462S26500524x448';
 const THREE = `${TWO} M539x518S30007482x483S14c20516x468S20600491x471`;
 
-// Other work edits src/ while these tests run; Vite's client would then reload the page midway.
-const VITE_CLIENT_STUB = `export const createHotContext = () => ({ accept() {}, dispose() {}, prune() {}, on() {}, off() {}, send() {}, invalidate() {}, data: {} });
-export const updateStyle = () => {}; export const removeStyle = () => {}; export const injectQuery = (u) => u;`;
 
 test.use({ viewport: { width: 1280, height: 1000 } });
 test.beforeAll(async ({ browser }) => warmUpApp(browser));
-
-async function stubViteClient(page: Page) {
-  await page.route('**/@vite/client', (route) => route.fulfill({ contentType: 'text/javascript', body: VITE_CLIENT_STUB }));
-}
 
 /** The page's requests and its first-draw mark, in page time (ms from navigation). */
 const timeline = (page: Page) =>
