@@ -115,6 +115,12 @@ test.describe('VRML97 seams in x_ite', () => {
     const scene = (window as unknown as { X3D: { getBrowser(s: string): { currentScene: { getNamedNode(n: string): Record<string, unknown> } } } }).X3D.getBrowser('#world').currentScene;
     if (n) scene.getNamedNode(n).set_bind = true;
   }, name);
+  /** Binds the named Viewpoint, lets x_ite draw twice and saves the picture. */
+  const snapshot = async (page: Page, viewpoint: string, file: string) => {
+    await view(page, viewpoint);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await page.locator('#world').screenshot({ path: `test-results/screens/${file}.png` });
+  };
 
   test('at the most bent frame a seam point x_ite holds is where Node keyed it; screenshots of the bent arm, keyed and rigid', async ({ page }) => {
     const keyed = await nodeExport('keyed');
@@ -143,22 +149,14 @@ test.describe('VRML97 seams in x_ite', () => {
     }, [best.coord, best.index] as const);
     for (let k = 0; k < 3; k++) expect(Math.abs(read[k]! - best.expected[k]!), `${best.coord}[${best.index}] axis ${k} at frame ${keyed.bent}`).toBeLessThan(1e-5);
     await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent.png' });
-    await view(page, 'seam_closeup');
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent-closeup.png' });
-    await view(page, 'seam_side');
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent-side.png' });
+    await snapshot(page, 'seam_closeup', 'export-vrml-seams-bent-closeup');
+    await snapshot(page, 'seam_side', 'export-vrml-seams-bent-side');
     // The same pose with rigid segments, for comparison (its seams open at the elbow, wrist, knuckles).
     const rigid = await nodeExport('rigid');
     await show(page, rigid);
     await setFraction(page, rigid.wrl, rigid.bent / rigid.last);
-    await view(page, 'seam_closeup');
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent-closeup-rigid.png' });
-    await view(page, 'seam_side');
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    await page.locator('#world').screenshot({ path: 'test-results/screens/export-vrml-seams-bent-side-rigid.png' });
+    await snapshot(page, 'seam_closeup', 'export-vrml-seams-bent-closeup-rigid');
+    await snapshot(page, 'seam_side', 'export-vrml-seams-bent-side-rigid');
   });
 });
 

@@ -9,7 +9,7 @@ import { loadAvatar } from '../../../src/avatar/load.ts';
 import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import type { FbaClip } from '../../../src/mpeg4/clip.ts';
 import { parseNotation } from '../../../src/notation/parse.ts';
-import { AVATARS, avatar, glbBytes, profileOf } from './helpers.ts';
+import { AVATARS, avatar, glbBytes, profileOf, type AvatarName } from './helpers.ts';
 
 /** Two signs: a hand moving and brushing (S14c20, S27106), and one with the mouth and eyebrows. */
 const TEXT = 'M518x529S14c20481x471S27106503x489 M525x535S2ff00482x483S33b00482x483S30c00482x483S15a40495x480';
@@ -79,13 +79,18 @@ function worstFrame(bound: Avatar, mixed: Avatar, clip: FbaClip, animation: Anim
 
 const withTracks = (animation: AnimationClip, tracks: KeyframeTrack[]) => new AnimationClip(animation.name, -1, tracks);
 
+/** The bound avatar at rest, a second copy for the mixer, the signing clip and its adapted AnimationClip. */
+async function adapted(name: AvatarName) {
+  const bound = await avatar(name);
+  const mixed = await loadAvatar(glbBytes(name), profileOf(name));
+  const clip = signingClip();
+  bound.reset();
+  return { bound, mixed, clip, animation: fbaAnimationClip(bound, clip) };
+}
+
 describe.each(AVATARS)('%s', (name) => {
   it('an AnimationMixer playing the adapted clip gives the binding’s bone quaternions, root position and morph weights at every frame', async () => {
-    const bound = await avatar(name);
-    const mixed = await loadAvatar(glbBytes(name), profileOf(name));
-    const clip = signingClip();
-    bound.reset();
-    const animation = fbaAnimationClip(bound, clip);
+    const { bound, mixed, clip, animation } = await adapted(name);
     expect(animation.tracks.some((t) => t.name.endsWith('.position'))).toBe(true);
     expect(animation.tracks.filter((t) => t.name.includes('.morphTargetInfluences[')).length).toBeGreaterThan(0);
     const { difference, morphMax } = worstFrame(bound, mixed, clip, animation);
@@ -99,11 +104,7 @@ describe.each(AVATARS)('%s', (name) => {
   });
 
   it('the check catches a track naming the wrong bone, a shifted track and a wrong morph', async () => {
-    const bound = await avatar(name);
-    const mixed = await loadAvatar(glbBytes(name), profileOf(name));
-    const clip = signingClip();
-    bound.reset();
-    const animation = fbaAnimationClip(bound, clip);
+    const { bound, mixed, clip, animation } = await adapted(name);
     const elbow = (side: 'l' | 'r') => `${profileOf(name).joints.find((j) => j.hanim11 === `${side}_elbow`)!.node}.quaternion`;
 
     const swapped = animation.tracks.map((t) => {
