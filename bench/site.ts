@@ -89,11 +89,23 @@ function serve(dir: string, log: Sent[]): Promise<Server> {
 const KEEP_NAMES = { content: 'globalThis.__name = (f) => f;' };
 declare global {
   interface Window {
-    __bench: { firstGlDraw: number | null; frames: number[]; waiters: { ready: () => boolean; done: (t: number) => void }[] };
+    __bench: {
+      firstGlDraw: number | null;
+      frames: number[];
+      waiters: { ready: () => boolean; done: (t: number) => void }[];
+      /** When the page first asked a canvas for a WebGL context (ms after navigation). */
+      contextAsked: number | null;
+      /** ms spent inside WebGL calls (the page's thread waits there for Chromium's GPU process, which
+       * makes the context, compiles the shaders and draws) and inside the meshopt decoder's
+       * WebAssembly, summed from navigation; read at each performance.mark into `at`. */
+      glMs: number;
+      wasmMs: number;
+      at: Record<string, { glMs: number; wasmMs: number }>;
+    };
   }
 }
 function probes() {
-  const bench: Window['__bench'] = { firstGlDraw: null, frames: [], waiters: [] };
+  const bench: Window['__bench'] = { firstGlDraw: null, frames: [], waiters: [], contextAsked: null, glMs: 0, wasmMs: 0, at: {} };
   window.__bench = bench;
   let drew = false;
   for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype] as unknown as Record<string, (...a: unknown[]) => unknown>[])
@@ -120,6 +132,54 @@ function probes() {
       callback(time);
       if (drew) bench.frames.push(performance.now() - start);
     });
+  // The first view's breakdown (phases()): time in every WebGL call until the first avatar draw, then
+  // the calls are unwrapped again, so the per-frame numbers are not the wrappers'.
+  const getContext = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, ...a: unknown[]) {
+    if (/webgl/.test(String(a[0]))) bench.contextAsked ??= performance.now();
+    return (getContext as (...x: unknown[]) => unknown).apply(this, a);
+  } as typeof getContext;
+  const unwrap: (() => void)[] = [];
+  for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype] as unknown as Record<string, unknown>[])
+    for (const name of Object.getOwnPropertyNames(proto)) {
+      const original = Object.getOwnPropertyDescriptor(proto, name)?.value as ((...a: unknown[]) => unknown) | undefined;
+      if (typeof original !== 'function' || name === 'constructor') continue;
+      proto[name] = function (this: unknown, ...a: unknown[]) {
+        const start = performance.now();
+        try {
+          return original.apply(this, a);
+        } finally {
+          bench.glMs += performance.now() - start;
+        }
+      };
+      unwrap.push(() => (proto[name] = original));
+    }
+  // three's MeshoptDecoder instantiates its WebAssembly on the page's thread and calls its exports.
+  const instantiate = WebAssembly.instantiate as (...a: unknown[]) => Promise<WebAssembly.WebAssemblyInstantiatedSource>;
+  (WebAssembly as { instantiate: unknown }).instantiate = async (...a: unknown[]) => {
+    const result = await instantiate.apply(WebAssembly, a);
+    const exports: Record<string, unknown> = {};
+    for (const [key, value] of Object.entries(result.instance.exports))
+      exports[key] =
+        typeof value === 'function'
+          ? (...x: unknown[]) => {
+              const start = performance.now();
+              try {
+                return (value as (...y: unknown[]) => unknown)(...x);
+              } finally {
+                bench.wasmMs += performance.now() - start;
+              }
+            }
+          : value;
+    return { module: result.module, instance: { exports } };
+  };
+  const mark = performance.mark.bind(performance);
+  performance.mark = (name: string, options?: PerformanceMarkOptions) => {
+    const entry = mark(name, options);
+    bench.at[name] ??= { glMs: bench.glMs, wasmMs: bench.wasmMs };
+    if (name === 'avatar-first-draw') for (const u of unwrap) u();
+    return entry;
+  };
 }
 
 // ---- measurements --------------------------------------------------------------------------------
@@ -142,19 +202,38 @@ const pct = (values: number[], p: number) => {
   return s.length ? s[Math.min(s.length - 1, Math.floor((p / 100) * s.length))]! : NaN;
 };
 
+/** Where an edit's time went, by the engine's measures (src/engine/client.ts: `engine <op>` from
+ * request to answer, detail.worker = the handler's run in the Worker), per `${kind} ${signs}`. */
+interface Split {
+  requests: number;
+  /** ms from the first request to the last answer's arrival, summed over requests. */
+  engineMs: number;
+  workerMs: number;
+  /** ms of the edit outside the engine's requests: main thread before and after, and the draw. */
+  restMs: number;
+}
+const SPLITS: Record<string, Split[]> = {};
+
 /** Runs `change` in the page and resolves with the ms from it to the end of the first draw that shows
  * the new clip; null when nothing came within 5 s (the build does not react to that change). */
 async function timeChange(page: Page, kind: 'ui' | 'url' | 'element', text: string): Promise<number | null> {
-  return page.evaluate(
+  const result = await page.evaluate(
     ([kind, text]) =>
-      new Promise<number | null>((resolve) => {
+      new Promise<{ ms: number; split: Split } | null>((resolve) => {
         const bench = window.__bench;
         let arrived = false;
         const element = document.querySelector('signing-avatar');
         const before = document.body.dataset.clip;
         if (element) element.addEventListener('ready', () => (arrived = true), { once: true });
         const start = performance.now();
-        bench.waiters.push({ ready: () => (element ? arrived : document.body.dataset.clip !== before), done: (t) => resolve(t - start) });
+        const done = (t: number) => {
+          // The engine keeps the latest measure per op: one per op an edit asks for.
+          const engine = (performance.getEntriesByType('measure') as PerformanceMeasure[]).filter((m) => m.name.startsWith('engine ') && m.startTime >= start && m.startTime + m.duration <= t);
+          const engineMs = engine.reduce((n, m) => n + m.duration, 0);
+          const workerMs = engine.reduce((n, m) => n + ((m.detail as { worker?: number } | null)?.worker ?? 0), 0);
+          resolve({ ms: t - start, split: { requests: engine.length, engineMs, workerMs, restMs: t - start - engineMs } });
+        };
+        bench.waiters.push({ ready: () => (element ? arrived : document.body.dataset.clip !== before), done });
         setTimeout(() => resolve(null), 5_000);
         if (kind === 'element') element!.setAttribute('fsw', text);
         else if (kind === 'url') location.hash = `#fsw=${encodeURIComponent(text)}`;
@@ -166,6 +245,8 @@ async function timeChange(page: Page, kind: 'ui' | 'url' | 'element', text: stri
       }),
     [kind, text] as const,
   );
+  if (result) (SPLITS[`${kind} ${text.split(' ').length}`] ??= []).push(result.split);
+  return result?.ms ?? null;
 }
 
 async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run> {
@@ -280,6 +361,12 @@ async function main() {
   for (const kind of ['ui', 'url'])
     console.log(`  edit → new clip drawn, ${kind === 'ui' ? 'UI (typing, debounced)' : 'URL #fsw= (no debounce)'}  ${[1, 2, 3].map((n) => `${n} sign${n > 1 ? 's' : ''} ${fmt(runs.map((r) => r.edits[`${kind} ${n}`] ?? null), 0, ' ms')}`).join(' / ')}`);
   if (element.length) console.log(`  edit → new clip drawn, element fsw attribute  ${[0, 1, 2].map((n) => `${n + 1} sign${n ? 's' : ''} ${fmt(element.map((e) => e[n] ?? null), 0, ' ms')}`).join(' / ')}`);
+  for (const kind of ['url', 'element']) {
+    const rows = [1, 2, 3].map((n) => SPLITS[`${kind} ${n}`] ?? []);
+    if (rows.every((r) => r.length === 0)) continue;
+    const part = (r: Split[], k: keyof Split, unit: string) => fmt(r.map((x) => x[k]), 0, unit);
+    console.log(`    ${kind}: engine requests / ms request→answer / of which in the Worker / outside the engine  ${rows.map((r, i) => `${i + 1}: ${part(r, 'requests', '')} / ${part(r, 'engineMs', '')} / ${part(r, 'workerMs', '')} / ${part(r, 'restMs', '')}`).join(' · ')}`);
+  }
   console.log(`  JS per rendered frame while signing (rAF callback incl. WebGL calls) p50 ${fmt(col('frameP50'), 2, ' ms')} · p90 ${fmt(col('frameP90'), 2, ' ms')}`);
   if (runs.every((r) => r.appP50 !== null)) console.log(`    of which outside renderer.render (app's own split) p50 ${fmt(col('appP50'), 2, ' ms')} · p90 ${fmt(col('appP90'), 2, ' ms')}`);
 }

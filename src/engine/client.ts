@@ -74,13 +74,14 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
   let watchdog: ReturnType<typeof setTimeout> | undefined;
   let nextId = 1;
   let disposed = false;
-  const pending = new Map<number, { resolve: (v: unknown) => void; reject: (e: Error) => void; op: Op; input: unknown; onProgress?: (fraction: number) => void; done: () => void }>();
+  const pending = new Map<number, { resolve: (v: unknown) => void; reject: (e: Error) => void; op: Op; input: unknown; onProgress?: (fraction: number) => void; done: () => void; sent: number }>();
 
   const settle = (response: Response) => {
     const p = pending.get(response.id);
     if (!p) return;
     pending.delete(response.id);
     p.done();
+    measure(p.op, p.sent, response.ms);
     if (response.ok) p.resolve(response.output);
     else p.reject(new Error(response.error));
   };
@@ -178,7 +179,7 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
         const onAbort = () => cancel(id);
         signal?.addEventListener('abort', onAbort, { once: true });
         const done = () => signal?.removeEventListener('abort', onAbort);
-        pending.set(id, { resolve: resolve as (v: unknown) => void, reject, op, input, onProgress, done });
+        pending.set(id, { resolve: resolve as (v: unknown) => void, reject, op, input, onProgress, done, sent: performance.now() });
         if (worker) {
           worker.postMessage({ id, op, input });
           if (pending.size === 1) arm();
@@ -196,6 +197,17 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
       }
     },
   };
+}
+
+/** Each answered request as a performance measure `engine <op>` in the caller's timeline, from the
+ * request to its answer (ms), with `detail.worker` the ms its handler ran in the Worker (absent
+ * in-thread): the rest is messaging, structured clone and the wait behind other requests.
+ * bench/site.ts splits its latency rows by them. Only the latest per op is kept (a page that makes
+ * thousands of requests keeps a few entries). */
+function measure(op: Op, sent: number, workerMs: number | undefined): void {
+  const name = `engine ${op}`;
+  performance.clearMeasures(name);
+  performance.measure(name, { start: sent, end: performance.now(), detail: { worker: workerMs } });
 }
 
 function defaultWorker(): Worker {

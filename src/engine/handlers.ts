@@ -49,7 +49,8 @@ export interface Request {
   input: unknown;
 }
 
-export type Response = { id: number; ok: true; output: unknown } | { id: number; ok: false; error: string };
+/** `ms`: how long the handler ran in the Worker (performance.now() ms), for the page's measures. */
+export type Response = ({ id: number; ok: true; output: unknown } | { id: number; ok: false; error: string }) & { ms?: number };
 
 /** Sent while a request runs (exports): the fraction of it done, 0–1; its Response follows. */
 export interface ProgressMessage {

@@ -7,6 +7,8 @@ const scope = self as unknown as DedicatedWorkerGlobalScope;
 scope.onmessage = (event: MessageEvent<Request>) => {
   const { id } = event.data;
   // Exporters already throttle to 1 % steps: every report is worth a message.
+  const started = performance.now();
   const response = handle(event.data, (progress) => scope.postMessage({ id, progress } satisfies ProgressMessage));
+  response.ms = performance.now() - started;
   scope.postMessage(response, response.ok ? transferables(response.output) : []);
 };
