@@ -13,7 +13,7 @@ import { HANDSHAPE_SLOTS, handshapeBapIds, handshapeOf, handshapeValues, type Ha
 import type { Finger, ThumbState } from '../../tables/handshapes.ts';
 import { JOINT_BAPS, jointRotation } from '../kinematics/bap-rotation.ts';
 import { add, distance, dot, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
-import { forwardKinematics, sitePosition, type Skeleton } from '../kinematics/skeleton.ts';
+import { ancestry, forwardKinematics, sitePosition, type Skeleton } from '../kinematics/skeleton.ts';
 
 const DEG = Math.PI / 180 / 1e-5; // degrees → BAP units
 /** Free slots and their ranges in degrees: thumb opposition and the touched finger's knuckle. */
@@ -43,14 +43,22 @@ function handPoser(skeleton: Skeleton, side: HandSide) {
   const row = new Int32Array(186);
   const joint = (name: string) => skeleton.joints.findIndex((j) => j.name === name);
   const site = (name: string) => skeleton.sites.find((s) => s.name === name);
+  // The fits read only this hand's joints and sites (a site's skin turn reads its joint's parent and
+  // helper child too): forward kinematics over those and their ancestors, 30 of ada's 70 joints. The
+  // fit of a shape first seen runs this a few thousand times (~4 ms warm, tens of ms in a cold
+  // Worker: it was most of a new sign's synthesis there).
+  const read = [...hand.map((h) => h.index), joint(`${side}_wrist`)];
+  for (const s of skeleton.sites) if (s.name.startsWith(`${side}_`)) read.push(s.parent, ...(s.twist?.helper?.child !== undefined ? [s.twist.helper.child] : []));
+  const only = ancestry(skeleton, read.filter((i) => i >= 0));
+  // The arm stays at rest: only the hand's entries change between calls.
+  const local: (ReturnType<typeof jointRotation> | undefined)[] = skeleton.joints.map(() => undefined);
   return {
     joint,
     site,
     pose(values: Int32Array) {
       for (let k = 0; k < ids.length; k++) row[ids[k]! - 1] = values[k]!;
-      const local = skeleton.joints.map(() => undefined as ReturnType<typeof jointRotation> | undefined);
       for (const h of hand) local[h.index] = jointRotation(row, 0, h.baps);
-      const p = forwardKinematics(skeleton, local);
+      const p = forwardKinematics(skeleton, local, only);
       return {
         at: (i: number) => p.position[i]!,
         siteAt: (s: NonNullable<ReturnType<typeof site>>) => sitePosition(skeleton, p, s),
