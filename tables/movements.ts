@@ -13,7 +13,8 @@
  * tests/unit/notation/iswa-categories.test.ts checks the movement bases' groups against the names file;
  * tests/unit/keyframes/paths.test.ts samples every row's path (each starts where the hand is).
  *
- * Row format: [base, descriptor]. Sizes are path extents: small 4 cm, medium 8 cm, large 14 cm,
+ * Row format: MOVEMENT_SHAPES and CONTACT_KINDS, name → what the shape or kind does; MOVEMENTS, CONTACTS
+ * and DYNAMICS, [base, descriptor]. Sizes are path extents: small 4 cm, medium 8 cm, large 14 cm,
  * largest 22 cm (MOVEMENT_SIZES). `arc` in degrees. `hits`: the curve bends out of its plane into the
  * named surface (front wall = away from the signer, chest, ceiling, floor).
  */
@@ -21,11 +22,45 @@
 export const MOVEMENT_SIZES = { small: 0.04, medium: 0.08, large: 0.14, largest: 0.22 } as const;
 export type MovementSize = keyof typeof MOVEMENT_SIZES;
 
-export type MovementShape =
-  | 'squeeze' | 'flick' | 'squeeze-flick' | 'hinge' | 'scissors' | 'finger-contact'
-  | 'straight' | 'wrist-flex' | 'cross' | 'bend' | 'corner' | 'check' | 'box' | 'zigzag' | 'peaks'
-  | 'travel-rotation' | 'shaking' | 'spiral' | 'curve' | 'hump' | 'loop' | 'wave' | 'curve-then-straight'
-  | 'curved-cross' | 'rotation' | 'arm-circle' | 'wrist-circle' | 'finger-circles' | 'arrowhead';
+/**
+ * Every movement shape the rows name, and what a shape says beyond its path. `fingers`: the fingers
+ * move (squeeze, flick, hinge …), not the hand, so the movement acts on every hand present whatever
+ * arrow fill is drawn. Each shape's path is one sampler of src/keyframes/paths.ts (`SAMPLERS`, keyed
+ * by these names: a shape without one does not compile).
+ */
+export const MOVEMENT_SHAPES = {
+  squeeze: { fingers: true },
+  flick: { fingers: true },
+  'squeeze-flick': { fingers: true },
+  hinge: { fingers: true },
+  scissors: { fingers: true },
+  'finger-contact': { fingers: true },
+  straight: { fingers: false },
+  arrowhead: { fingers: false },
+  'wrist-flex': { fingers: false },
+  cross: { fingers: false },
+  'curved-cross': { fingers: false },
+  bend: { fingers: false },
+  corner: { fingers: false },
+  check: { fingers: false },
+  box: { fingers: false },
+  zigzag: { fingers: false },
+  peaks: { fingers: false },
+  curve: { fingers: false },
+  'curve-then-straight': { fingers: false },
+  hump: { fingers: false },
+  loop: { fingers: false },
+  wave: { fingers: false },
+  rotation: { fingers: false },
+  shaking: { fingers: false },
+  'arm-circle': { fingers: false },
+  'wrist-circle': { fingers: false },
+  'finger-circles': { fingers: false },
+  'travel-rotation': { fingers: false },
+  spiral: { fingers: false },
+} as const satisfies Readonly<Record<string, { readonly fingers: boolean }>>;
+
+export type MovementShape = keyof typeof MOVEMENT_SHAPES;
 
 export type MovementPlane = 'wall' | 'floor' | 'diagonal-away' | 'diagonal-towards';
 
@@ -274,7 +309,21 @@ export const MOVEMENTS: ReadonlyMap<number, MovementRow> = new Map<number, Movem
   [0x2f6, { shape: 'arrowhead', plane: 'wall', size: 'large', count: 1, k: 0 }],
 ]);
 
-export type ContactKind = 'touch' | 'grasp' | 'strike' | 'brush' | 'rub' | 'surface';
+/**
+ * Every contact kind the rows name, and how it touches. `slides`: the hand keeps touching while it
+ * moves along the skin (brush, rub), the movement's part into or out of the surface dropped; the
+ * others stand off and touch once or twice (src/keyframes/hand-progress.ts).
+ */
+export const CONTACT_KINDS = {
+  touch: { slides: false },
+  grasp: { slides: false },
+  strike: { slides: false },
+  brush: { slides: true },
+  rub: { slides: true },
+  surface: { slides: false },
+} as const satisfies Readonly<Record<string, { readonly slides: boolean }>>;
+
+export type ContactKind = keyof typeof CONTACT_KINDS;
 
 export interface ContactRow {
   readonly kind: ContactKind;

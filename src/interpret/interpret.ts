@@ -1,5 +1,5 @@
 // Sign → SignPlan: the linguistic reading of one sign box, before any timing or joint.
-import { CONTACTS, DYNAMICS, MOVEMENTS, type DynamicsMeaning } from '../../tables/movements.ts';
+import { CONTACTS, DYNAMICS, MOVEMENTS, MOVEMENT_SHAPES, type DynamicsMeaning } from '../../tables/movements.ts';
 import type { HAnimSiteName } from '../../tables/hanim-joints.ts';
 import { classify } from '../notation/iswa.ts';
 import type { Sign, SignSymbol } from '../notation/types.ts';
@@ -184,8 +184,7 @@ function movementPlan(s: SignSymbol, row: NonNullable<ReturnType<typeof MOVEMENT
   // variants that have them); finger movements act on every hand present.
   const present = (['r', 'l'] as const).filter((h) => plan.hands[h]);
   const byFill: HandSide[] = [(['r'] as HandSide[]), (['l'] as HandSide[]), (['r', 'l'] as HandSide[])][s.fill % 3]!;
-  const isFinger = ['squeeze', 'flick', 'squeeze-flick', 'hinge', 'scissors', 'finger-contact'].includes(row.shape);
-  let hands = isFinger ? present : byFill.filter((h) => plan.hands[h]);
+  let hands = MOVEMENT_SHAPES[row.shape].fingers ? present : byFill.filter((h) => plan.hands[h]);
   if (hands.length === 0) hands = present.length ? [present[0]!] : ['r'];
   return { symbol: s, row, hands, direction, side: unit(cross(normal, direction)), turn: mirrored ? -1 : 1 };
 }
