@@ -88,10 +88,11 @@ export function forwardKinematics(skeleton: Skeleton, local: readonly (Readonly<
 /** A named joint's parent (an H-Anim table's, a profile's), null or undefined above the root. */
 export type ParentOf = (name: string) => string | null | undefined;
 
-/** The first of `name` and its ancestors, nearest first, that `test` accepts; null when none does.
+/** The first of `start` and its ancestors, nearest first, that `test` accepts; null when none does.
+ * Joints by name (a ParentOf; '' is no name) or by skeleton index (jointParent).
  * Example: upTheChain('l_index3', hanimParent, (j) => present.has(j)) → the nearest present joint */
-export function upTheChain(name: string | null | undefined, parentOf: ParentOf, test: (name: string) => boolean): string | null {
-  for (let at = name; at; at = parentOf(at)) if (test(at)) return at;
+export function upTheChain<K extends string | number>(start: K | null | undefined, parentOf: (joint: K) => K | null | undefined, test: (joint: K) => boolean): K | null {
+  for (let at = start; at !== null && at !== undefined && at !== ''; at = parentOf(at)) if (test(at)) return at;
   return null;
 }
 
@@ -102,11 +103,32 @@ export function chainDepth(name: string | null | undefined, parentOf: ParentOf):
   return d;
 }
 
+/** A skeleton index as upTheChain walks it: undefined for the −1 above the root. */
+const joint = (index: number): number | undefined => (index < 0 ? undefined : index);
+
+/** A skeleton's parent relation by index, for upTheChain. */
+export const jointParent =
+  (skeleton: Skeleton) =>
+  (index: number): number | undefined =>
+    joint(skeleton.joints[index]!.parent);
+
+/** Whether joint `index` lies below `ancestor` (a joint is not below itself). */
+export function isBelow(skeleton: Skeleton, index: number, ancestor: number): boolean {
+  const parentOf = jointParent(skeleton);
+  return upTheChain(parentOf(index), parentOf, (i) => i === ancestor) !== null;
+}
+
 /** The given joints and all their ancestors, parents first: what forwardKinematics(…, only) needs
  * to place them. Example: ancestry(skeleton, [r_shoulder]) → [HumanoidRoot, vl5, …, r_shoulder] */
 export function ancestry(skeleton: Skeleton, joints: readonly number[]): number[] {
   const all = new Set<number>();
-  for (const j of joints) for (let i = j; i >= 0 && !all.has(i); i = skeleton.joints[i]!.parent) all.add(i);
+  const collect = (i: number) => {
+    // A walk ends where an earlier one has collected the rest of the chain.
+    if (all.has(i)) return true;
+    all.add(i);
+    return false;
+  };
+  for (const j of joints) upTheChain(joint(j), jointParent(skeleton), collect);
   // Parents come before children in `joints`, so index order is parent-first.
   return [...all].sort((a, b) => a - b);
 }
