@@ -6,7 +6,8 @@ import { jointRotation, writeJointRotation } from '../kinematics/bap-rotation.ts
 import { slerp, type Quat } from '../kinematics/quat.ts';
 import { smoothstep } from '../kinematics/vec.ts';
 import type { Diagnostic } from '../diagnostic.ts';
-import type { Rig, SignFrames } from './sign-frames.ts';
+import type { SignFrames } from './sign-frames.ts';
+import type { Rig } from './rig.ts';
 
 export interface SentenceOptions {
   frameRate: number;

@@ -8,7 +8,8 @@ import { placeLetter, type SignRole } from '../interpret/fingerspelling-place.ts
 import type { Skeleton } from '../kinematics/skeleton.ts';
 import { DEFAULT_SKELETON } from '../kinematics/default-skeleton.ts';
 import { assemble, partFrames, type Part, type SentenceOptions } from './sentence.ts';
-import { makeRig, signFrames, type Rig } from './sign-frames.ts';
+import { signFrames } from './sign-frames.ts';
+import { makeRig, type Rig } from './rig.ts';
 import { handRotation, solveArm } from './arm-ik.ts';
 import { IDENTITY } from '../kinematics/quat.ts';
 import { forwardKinematics } from '../kinematics/skeleton.ts';

@@ -1,0 +1,52 @@
+// One hand's arm on one frame: the hand turned as written (and rolled by its movements), aimed at
+// its written place drawn back to a relaxed depth or at its contact, solved by arm IK with the elbow
+// swivel carried on from the frame before; a goal that has not changed keeps its answer exactly.
+import { axisAngle, mul } from '../kinematics/quat.ts';
+import { add } from '../kinematics/vec.ts';
+import type { Pose } from '../kinematics/skeleton.ts';
+import type { HandSide } from '../interpret/plan.ts';
+import { handRotation, solveArm, type ArmSolution } from './arm-ik.ts';
+import { MISS_ALLOWED, contactAim, reachAgain, recordMiss } from './contact.ts';
+import type { HandFrame } from './hand-track.ts';
+
+/** Depths tried for a hand that touches nothing, nearest the notation's place first (metres). */
+const DEPTHS = [0, -0.04, -0.08, -0.12];
+
+/** The arm's answer for this frame; `touchMiss`: on a frame the hand touches, how far it misses
+ * (metres). `hands`: the hands posed so far this frame, for a contact on the other hand. */
+export function armFrame(frame: HandFrame, hands: Partial<Record<HandSide, Pose>>): { solution: ArmSolution; touchMiss?: number } {
+  const { rig, track, chain, pose, progress, goal } = frame;
+  let hand = handRotation(chain, goal.finger, goal.palm);
+  if (progress.turn !== 0) hand = mul(axisAngle(goal.finger, progress.turn), hand);
+  const contact = track.contact;
+  // The point of the hand that leads: for contacts the written part of the hand, else the palm.
+  const aim = contact ? contactAim(frame, contact, hands, hand) : undefined;
+  let target = aim ? aim.target : goal.at;
+  let effector = aim ? aim.effector : rig.palms[track.plan.side].offset;
+  if (aim) hand = aim.hand;
+  // The depth is tried on the hand's first frame, whose own solve (no swivel yet) is then the
+  // one made at the depth chosen.
+  let atDepth: ArmSolution | undefined;
+  if (!contact && track.depth === undefined) {
+    let best = Infinity;
+    for (const d of DEPTHS) {
+      const tried = solveArm(chain, pose, effector, add(target, [0, 0, d]), hand);
+      if (tried.strain < best - 0.05) {
+        best = tried.strain;
+        track.depth = d;
+        atDepth = tried;
+      }
+    }
+  }
+  if (!contact) target = add(target, [0, 0, track.depth ?? 0]);
+  const key = [...target, ...hand, ...effector, ...pose.rotation[chain.parent]!];
+  const same = track.last && track.last.key.every((v, i) => Math.abs(v - key[i]!) < 1e-9);
+  let solution = same ? track.last!.solution : ((track.swivel === undefined ? atDepth : undefined) ?? solveArm(chain, pose, effector, target, hand, track.swivel));
+  const touching = aim !== undefined && progress.contact === 0;
+  if (touching && solution.miss > MISS_ALLOWED / 2 && !same) ({ solution, effector } = reachAgain(frame, contact!, aim, solution));
+  track.swivel = solution.swivel;
+  track.last = { key, solution };
+  if (!touching) return { solution };
+  recordMiss(track, chain, pose, solution, effector, target);
+  return { solution, touchMiss: solution.miss };
+}

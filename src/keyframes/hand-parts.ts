@@ -1,0 +1,124 @@
+// What of a hand can touch and be touched: the parts of a touching hand (fingertips, palm, back,
+// edge, knuckles) ranked as the writing suggests, and the surfaces of a posed hand or forearm that
+// the other hand touches. Metres, humanoid frame.
+import { rotate, type Quat } from '../kinematics/quat.ts';
+import { add, dot, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
+import { forwardKinematics, isBelow, siteFrame, sitePosition, type Pose } from '../kinematics/skeleton.ts';
+import type { HandSide } from '../interpret/plan.ts';
+import type { Rig } from './rig.ts';
+
+/** A touching part of the hand. */
+export type HandPart = 'thumb_tip' | 'index_tip' | 'middle_tip' | 'ring_tip' | 'pinky_tip' | 'palm' | 'back' | 'ulnar_edge' | 'knuckles';
+
+/** Palm to back of the hand, metres (the palm site is on the palmar skin). */
+export const HAND_THICKNESS = 0.026;
+/** From the index or pinky knuckle joint out to the skin of the hand's edge, metres. */
+const EDGE = 0.011;
+/** Knuckle joint to the skin over it, metres. */
+const KNUCKLE = 0.012;
+/** Forearm radius at mid forearm, metres. */
+const FOREARM = 0.028;
+/** Hand length, metres: scales how far a part sticks out toward the place against how it faces it. */
+const HAND_LENGTH = 0.18;
+/** Weight of facing the place against sticking out toward it, for the flat parts (palm, back, edge,
+ * knuckles): a tie-break between a palm and a back that stick out alike. A fingertip touches with
+ * its pad whichever way it points, so only how far it sticks out counts. */
+const FACING = 0.2;
+/** How much the depth between the written hand and the place counts in the direction of touch. */
+const DEPTH_WEIGHT = 0.33;
+
+export interface Surface {
+  point: Vec3;
+  normal: Vec3;
+  /** A place on the head: hands are drawn beside the face, so the page alone says which side of
+   * the hand touches (the depth the hand is written at does not count). */
+  onHead?: boolean;
+}
+
+/** The parts of the hand that can touch, from the wrist in the rest hand frame, in the current shape. */
+export function handParts(rig: Rig, side: HandSide, local: readonly Readonly<Quat>[]): { part: HandPart; offset: Vec3; normal: Vec3 }[] {
+  const chain = rig.chains[side];
+  const handOnly = rig.skeleton.joints.map((_, i) => (isBelow(rig.skeleton, i, chain.wrist) ? local[i] : undefined));
+  const pose = forwardKinematics(rig.skeleton, handOnly);
+  const wristAt = pose.position[chain.wrist]!;
+  const joint = (name: string) => pose.position[rig.skeleton.joints.findIndex((j) => j.name === `${side}_${name}`)]!;
+  const from = (p: Vec3) => sub(p, wristAt);
+  const parts: { part: HandPart; offset: Vec3; normal: Vec3 }[] = [];
+  for (const f of ['thumb', 'index', 'middle', 'ring', 'pinky'] as const) {
+    const site = rig.sites.get(`${side}_${f}_distal_tip`);
+    if (!site) continue;
+    const tip = sitePosition(rig.skeleton, pose, site);
+    parts.push({ part: `${f}_tip`, offset: from(tip), normal: unit(sub(tip, joint(`${f}3`))) });
+  }
+  const palm = from(sitePosition(rig.skeleton, pose, rig.palms[side].site));
+  const n = chain.restPalm;
+  parts.push({ part: 'palm', offset: palm, normal: n });
+  parts.push({ part: 'back', offset: sub(palm, scale(n, HAND_THICKNESS)), normal: scale(n, -1) });
+  const radial = unit(sub(joint('index1'), joint('pinky1')));
+  // The index side of the hand is not offered: the index knuckle sticks out as far as the thumb and
+  // index tips that signers touch with; "the edge of the hand" is the little-finger side.
+  parts.push({ part: 'ulnar_edge', offset: sub(from(joint('pinky1')), scale(radial, EDGE)), normal: scale(radial, -1) });
+  parts.push({ part: 'knuckles', offset: add(from(joint('middle1')), scale(chain.restFinger, KNUCKLE)), normal: chain.restFinger });
+  return parts;
+}
+
+/**
+ * The written part of the hand that touches, best first: the one that both reaches furthest toward
+ * the place (from where the hand is written) and faces it, with the hand turned as written. A
+ * fingertip sticks out for an extended finger, the palm or back faces a flat contact, the knuckles
+ * lead a fist. `from`: where the star is drawn from the hand glyph (page units), when it is.
+ */
+export function touchingParts(rig: Rig, side: HandSide, local: readonly Readonly<Quat>[], hand: Quat, goal: Surface, at: Vec3, from?: { x: number; y: number }): { part: HandPart; offset: Vec3 }[] {
+  // Toward the place: across the page as the star sits from the hand glyph (page right = −X, page
+  // down = −Y), in depth as the place lies from where the hand is written.
+  const d = sub(goal.point, at);
+  const across = from ? Math.hypot(from.x, from.y) : 0;
+  const planar = Math.hypot(d[0], d[1]);
+  // The depth the hand is written at is a guess (the page has none): it counts a third, and not at
+  // all at the head.
+  const depth = goal.onHead ? 0 : DEPTH_WEIGHT;
+  const dir = across > 2 ? unit([(-from!.x / across) * Math.max(planar, 0.05), (-from!.y / across) * Math.max(planar, 0.05), d[2] * depth]) : unit(d);
+  // How far each part sticks out from the middle of the hand (the palm centre) toward the place.
+  const palm = rig.palms[side].offset;
+  return handParts(rig, side, local)
+    .map((p) => ({ part: p.part, offset: p.offset, score: dot(rotate(hand, sub(p.offset, palm)), dir) / HAND_LENGTH - (p.part.endsWith('_tip') ? 0 : FACING * dot(rotate(hand, p.normal), goal.normal)) }))
+    .sort((a, b) => b.score - a.score)
+    .map(({ part, offset }) => ({ part, offset }));
+}
+
+/** Surfaces of a posed hand (or its forearm, `arm`) that another hand can touch. */
+export function handSurfaces(rig: Rig, side: HandSide, pose: Pose, arm: boolean): (Surface & { name: string })[] {
+  const chain = rig.chains[side];
+  const r = pose.rotation[chain.wrist]!;
+  const n = rotate(r, chain.restPalm);
+  const finger = rotate(r, chain.restFinger);
+  const at = (name: string) => pose.position[rig.skeleton.joints.findIndex((j) => j.name === `${side}_${name}`)]!;
+  const radial = unit(sub(at('index1'), at('pinky1')));
+  if (arm) {
+    const mid = scale(add(pose.position[chain.elbow]!, pose.position[chain.wrist]!), 0.5);
+    // The skin at mid forearm takes only part of the pronation (the avatar's twist bone): its sides
+    // turn with that skin, as the avatar's forearm site does, not with the hand.
+    const skin = rig.sites.get(`${side}_forearm_back`);
+    const turn = skin ? siteFrame(rig.skeleton, pose, skin).rotation : r;
+    const fn = rotate(turn, chain.restPalm);
+    const fr = rotate(turn, rig.restRadial[side]);
+    return [
+      { name: `${side}_forearm_inside`, point: add(mid, scale(fn, FOREARM)), normal: fn },
+      { name: `${side}_forearm_back`, point: sub(mid, scale(fn, FOREARM)), normal: scale(fn, -1) },
+      { name: `${side}_forearm_top`, point: add(mid, scale(fr, FOREARM)), normal: fr },
+      { name: `${side}_forearm_under`, point: sub(mid, scale(fr, FOREARM)), normal: scale(fr, -1) },
+    ];
+  }
+  const palm = sitePosition(rig.skeleton, pose, rig.palms[side].site);
+  const tip = sitePosition(rig.skeleton, pose, rig.sites.get(`${side}_middle_distal_tip`)!);
+  const wrist = pose.position[chain.wrist]!;
+  return [
+    { name: `${side}_palm`, point: palm, normal: n },
+    { name: `${side}_back`, point: sub(palm, scale(n, HAND_THICKNESS)), normal: scale(n, -1) },
+    { name: `${side}_fingers`, point: add(scale(add(at('middle2'), at('middle3')), 0.5), scale(n, 0.008)), normal: n },
+    { name: `${side}_fingertips`, point: tip, normal: finger },
+    { name: `${side}_radial_edge`, point: add(at('index1'), scale(radial, EDGE)), normal: radial },
+    { name: `${side}_ulnar_edge`, point: sub(at('pinky1'), scale(radial, EDGE)), normal: scale(radial, -1) },
+    { name: `${side}_wrist`, point: sub(wrist, scale(n, HAND_THICKNESS / 2)), normal: scale(n, -1) },
+  ];
+}
