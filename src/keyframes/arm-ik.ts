@@ -3,8 +3,8 @@
 // the elbow's swivel chosen among natural positions so the wrist stays within its range; the wrist
 // takes the remaining turn. The paper names contact as its main open problem; this closes it.
 import { JOINT_BAPS, decomposeY } from '../kinematics/bap-rotation.ts';
-import { IDENTITY, angleBetween, axisAngle, conjugate, fromBasis, mul, rotate, type Quat } from '../kinematics/quat.ts';
-import { add, cross, dot, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
+import { IDENTITY, angleBetween, axisAngle, axisAngleInto, conjugate, conjugateMulInto, fromBasis, fromBasisInto, mul, mulInto, rotate, rotateInto, type Quat } from '../kinematics/quat.ts';
+import { add, cross, crossInto, dot, length, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
 import type { Pose, Skeleton } from '../kinematics/skeleton.ts';
 import type { HandSide } from '../interpret/plan.ts';
 
@@ -25,6 +25,9 @@ const OUTSIDE_WEIGHT = 300;
  * horizontal, squared): signers drop the hand and bend the wrist rather than lift the elbow, so a
  * 30° rise costs as much as a turn 7° short of the written one. */
 const ELBOW_RISE_WEIGHT = 60;
+const X_AXIS: Vec3 = [1, 0, 0];
+const Y_AXIS: Vec3 = [0, 1, 0];
+const Z_AXIS: Vec3 = [0, 0, 1];
 const clamp = (v: number, [min, max]: readonly [number, number]) => Math.min(max, Math.max(min, v));
 
 export interface ArmChain {
@@ -114,15 +117,15 @@ export function solveArm(chain: ArmChain, pose: Pose, effector: Readonly<Vec3>, 
   let handNow: Quat = [...hand];
   let best: ArmSolution | undefined;
   for (let pass = 0; pass < 2; pass++) {
-    const wristTarget = sub(target, rotate(handNow, effector));
+    const goal = wristGoal(chain, parent, shoulderAt, sub(target, rotate(handNow, effector)), handNow, hand);
     // From one frame to the next the elbow moves on from where it was: search near the last swivel
     // (smooth, and three times cheaper); the first frame of a sign searches the whole natural range.
     const swivels = previousSwivel === undefined ? SWIVELS : [previousSwivel - STEP, previousSwivel, previousSwivel + STEP];
-    let solution = solveWrist(chain, parent, shoulderAt, wristTarget, handNow, hand, swivels, previousSwivel);
+    let solution = searchSwivels(goal, swivels, previousSwivel);
     if (previousSwivel === undefined) {
       // The coarse candidates are 15–35° apart: close in on the best one.
       for (const step of REFINE) {
-        const near = solveWrist(chain, parent, shoulderAt, wristTarget, handNow, hand, [solution.swivel - step, solution.swivel + step], undefined);
+        const near = searchSwivels(goal, [solution.swivel - step, solution.swivel + step], undefined);
         if (near.strain < solution.strain) solution = near;
       }
     }
@@ -137,8 +140,23 @@ export function solveArm(chain: ArmChain, pose: Pose, effector: Readonly<Vec3>, 
   return best!;
 }
 
-/** `hand` is the turn aimed at (on a second pass, the reachable one), `asked` the turn written. */
-function solveWrist(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget: Vec3, hand: Quat, asked: Readonly<Quat>, swivels: readonly number[], previous: number | undefined): ArmSolution {
+/** What the trial poses of one pass of solveArm share: the wrist's distance and direction from the
+ * shoulder, the natural elbow pole, the unrolled bend; `hand` is the turn aimed at (on a second pass,
+ * the reachable one), `asked` the turn written. */
+interface WristGoal {
+  chain: ArmChain;
+  distance: number;
+  /** Unit shoulder → wrist. */
+  v1: Vec3;
+  /** Unit direction of the natural elbow (down and out), perpendicular to v1. */
+  pole: Vec3;
+  inverseParent: Quat;
+  unrolled: { bend: Quat; fromRest: Quat };
+  hand: Quat;
+  asked: Readonly<Quat>;
+}
+
+function wristGoal(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget: Vec3, hand: Quat, asked: Readonly<Quat>): WristGoal {
   const toWrist = sub(wristTarget, shoulderAt);
   const reach = Math.hypot(chain.upper[0], chain.upper[1], chain.upper[2]) + Math.hypot(chain.fore[0], chain.fore[1], chain.fore[2]);
   const distance = Math.min(Math.max(Math.hypot(...toWrist), reach * 0.3), reach * 0.9995);
@@ -147,34 +165,59 @@ function solveWrist(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget
   let pole = sub(outward, scale(v1, dot(outward, v1)));
   if (Math.hypot(...pole) < 1e-6) pole = [0, 0, -1];
   pole = unit(pole);
-
-  const inverseParent = conjugate(parent);
   // The forearm's roll moves the wrist a little (the forearm is not exactly on its twist axis):
   // solve the bend with no roll, find the roll, and solve the bend again with it. The unrolled
   // bend is the same for every swivel.
-  const unrolled = upperArm(chain, IDENTITY, distance);
+  return { chain, distance, v1, pole, inverseParent: conjugate(parent), unrolled: upperArm(chain, IDENTITY, distance), hand, asked };
+}
+
+const quat = (): Quat => [0, 0, 0, 1];
+const vec = (): Vec3 => [0, 0, 0];
+/** Scratch rotations and vectors of searchSwivels' trial poses, written over for each: a sign tries
+ * ~1,000 of them, and fresh arrays for every intermediate kept the garbage collector busy. */
+const T = { swivel: quat(), frame: quat(), turn: quat(), arm: quat(), shoulder: quat(), roll: quat(), wrist: quat(), elbow: quat(), hand: quat(), pivot: quat(), flex: quat(), v2: vec(), v3: vec(), up: vec() };
+const copy = (q: Readonly<Quat>): Quat => [q[0], q[1], q[2], q[3]];
+
+/** The most relaxed pose among the elbow swivels given that turns the hand as asked. */
+function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: number | undefined): ArmSolution {
+  const { chain, v1, pole, unrolled, hand, asked } = goal;
   let best: ArmSolution | undefined;
   for (const swivel of swivels) {
-    const v2 = rotate(axisAngle(v1, swivel), pole);
-    const target = fromBasis(v1, v2, cross(v1, v2));
-    const roll = forearmRoll(chain, mul(conjugate(mul(mul(target, unrolled.fromRest), unrolled.bend)), hand));
-    const rolled = upperArm(chain, roll, distance);
+    const v2 = rotateInto(T.v2, axisAngleInto(T.swivel, v1, swivel), pole);
+    const frame = fromBasisInto(T.frame, v1, v2, crossInto(T.v3, v1, v2));
+    const unrolledTurn = conjugateMulInto(T.turn, mulInto(T.turn, mulInto(T.turn, frame, unrolled.fromRest), unrolled.bend), hand);
+    const rolled = rolledArm(chain, forearmTwist(chain, unrolledTurn), goal.distance);
     const bend = rolled.bend;
-    const armWorld = mul(target, rolled.fromRest);
-    const wanted = mul(conjugate(mul(armWorld, bend)), hand);
-    const shoulder = mul(inverseParent, armWorld);
-    const forearm = limitedForearm(chain, wanted);
+    const armWorld = mulInto(T.arm, frame, rolled.fromRest);
+    const wanted = conjugateMulInto(T.turn, mulInto(T.turn, armWorld, bend), hand);
+    const shoulder = mulInto(T.shoulder, goal.inverseParent, armWorld);
+    const cost = limitedForearm(chain, wanted, T.roll, T.wrist);
     // Humeral rotation past about 70° either way is a strain too.
     const humeral = decomposeY(shoulder);
     const jump = previous === undefined ? 0 : 2 * (swivel - previous) ** 2;
-    const elbow = mul(bend, forearm.roll);
+    const elbow = mulInto(T.elbow, bend, T.roll);
     // The turn the limits leave undone, measured on the whole hand (radians).
-    const turnMiss = angleBetween(mul(mul(armWorld, elbow), forearm.wrist), asked);
-    const rise = Math.max(0, unit(rotate(armWorld, chain.upper))[1]);
-    const strain = OUTSIDE_WEIGHT * turnMiss ** 2 + ELBOW_RISE_WEIGHT * rise ** 2 + forearm.cost + 0.15 * (swivel / 1.2) ** 2 + (humeral / 1.3) ** 4 + jump;
-    if (!best || strain < best.strain) best = { shoulder, elbow, wrist: forearm.wrist, miss: 0, strain, swivel, turnMiss };
+    const turnMiss = angleBetween(mulInto(T.hand, mulInto(T.hand, armWorld, elbow), T.wrist), asked);
+    // The upper arm's rise: the up part of its unit direction.
+    const up = rotateInto(T.up, armWorld, chain.upper);
+    const rise = Math.max(0, up[1] / (length(up) || 1));
+    const strain = OUTSIDE_WEIGHT * turnMiss ** 2 + ELBOW_RISE_WEIGHT * rise ** 2 + cost + 0.15 * (swivel / 1.2) ** 2 + (humeral / 1.3) ** 4 + jump;
+    if (!best || strain < best.strain) best = { shoulder: copy(shoulder), elbow: copy(elbow), wrist: copy(T.wrist), miss: 0, strain, swivel, turnMiss };
   }
   return best!;
+}
+
+/** The last rolled upper arm solved: the forearm's twist is often at a limit for many swivels in a
+ * row (clamped to the same value), and the bend then is the same. */
+let lastRolled: { chain: ArmChain; twist: number; distance: number; arm: ReturnType<typeof upperArm> } | undefined;
+
+/** upperArm with the forearm rolled by `twist` (forearmTwist's BAP-signed pronation, radians). */
+function rolledArm(chain: ArmChain, twist: number, distance: number): ReturnType<typeof upperArm> {
+  const last = lastRolled;
+  if (last && last.chain === chain && Object.is(last.twist, twist) && Object.is(last.distance, distance)) return last.arm;
+  const arm = upperArm(chain, axisAngle(Y_AXIS, twist * FOREARM_BAPS[chain.side].elbow.sign.y), distance);
+  lastRolled = { chain, twist, distance, arm };
+  return arm;
 }
 
 /**
@@ -191,7 +234,7 @@ function upperArm(chain: ArmChain, roll: Readonly<Quat>, distance: number): { be
   return { bend, fromRest: conjugate(fromBasis(u1, u2, cross(u1, u2))) };
 }
 
-/** The forearm and wrist BAPs of each side, looked up once (solveWrist asks per swivel). */
+/** The forearm and wrist BAPs of each side, looked up once (searchSwivels asks per swivel). */
 const FOREARM_BAPS = { r: { elbow: JOINT_BAPS.get('r_elbow')!, wrist: JOINT_BAPS.get('r_wrist')! }, l: { elbow: JOINT_BAPS.get('l_elbow')!, wrist: JOINT_BAPS.get('l_wrist')! } } as const;
 
 /** The forearm's pronation of limitedForearm alone, BAP-signed and within its range (radians). */
@@ -203,18 +246,14 @@ function forearmTwist(chain: ArmChain, wanted: Quat): number {
   return clamp(Math.atan2(m02, m22) * FOREARM_BAPS[chain.side].elbow.sign.y, WRIST_RANGE.twist);
 }
 
-/** The roll of limitedForearm alone (what the bend is solved again with). */
-function forearmRoll(chain: ArmChain, wanted: Quat): Quat {
-  return axisAngle([0, 1, 0], forearmTwist(chain, wanted) * FOREARM_BAPS[chain.side].elbow.sign.y);
-}
-
 /**
  * The hand's turn relative to the unrolled forearm, split as the arm does it: the forearm rolls
  * (pronation, carried by the elbow's twisting BAP and spread over the forearm twist bone) and the
  * wrist flexes and pivots on top of that roll: R = Ry(τ) · Rx(p) · Rz(f). Each part is kept within
- * its range; the cost says how hard (or, past the range, how far off) the pose is.
+ * its range; the cost (returned) says how hard (or, past the range, how far off) the pose is. The
+ * roll and the wrist's turn are written into `roll` and `wrist`.
  */
-function limitedForearm(chain: ArmChain, wanted: Quat): { roll: Quat; wrist: Quat; cost: number } {
+function limitedForearm(chain: ArmChain, wanted: Quat, roll: Quat, wrist: Quat): number {
   const { elbow, wrist: wristBaps } = FOREARM_BAPS[chain.side];
   const x = wanted[0], y = wanted[1], z = wanted[2], w = wanted[3];
   // Matrix entries of the wanted rotation for the Y·X·Z split.
@@ -229,11 +268,8 @@ function limitedForearm(chain: ArmChain, wanted: Quat): { roll: Quat; wrist: Qua
   const f = clamp(flex, WRIST_RANGE.flexion);
   const p = clamp(pivot, WRIST_RANGE.pivot);
   const t = forearmTwist(chain, wanted);
+  axisAngleInto(roll, Y_AXIS, t * elbow.sign.y);
+  mulInto(wrist, axisAngleInto(T.pivot, X_AXIS, p * wristBaps.sign.x), axisAngleInto(T.flex, Z_AXIS, f * wristBaps.sign.z));
   // Comfort only: what the limits leave undone is measured on the whole hand by the caller.
-  const cost = (f / 1.2) ** 2 + (p / 0.5) ** 2 + (t / 1.3) ** 2;
-  return {
-    roll: axisAngle([0, 1, 0], t * elbow.sign.y),
-    wrist: mul(axisAngle([1, 0, 0], p * wristBaps.sign.x), axisAngle([0, 0, 1], f * wristBaps.sign.z)),
-    cost,
-  };
+  return (f / 1.2) ** 2 + (p / 0.5) ** 2 + (t / 1.3) ** 2;
 }

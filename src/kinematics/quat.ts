@@ -8,41 +8,83 @@ export const IDENTITY: Readonly<Quat> = [0, 0, 0, 1];
 
 /** Rotation by `angle` radians about the unit `axis`. Example: axisAngle([0, 0, 1], Math.PI) ≈ [0, 0, 1, 0] */
 export function axisAngle(axis: Readonly<Vec3>, angle: number): Quat {
+  return axisAngleInto([0, 0, 0, 0], axis, angle);
+}
+
+/** axisAngle written into `out` (the *Into forms let a loop over many trial poses reuse its arrays). */
+export function axisAngleInto(out: Quat, axis: Readonly<Vec3>, angle: number): Quat {
   const s = Math.sin(angle / 2);
-  return [axis[0] * s, axis[1] * s, axis[2] * s, Math.cos(angle / 2)];
+  out[0] = axis[0] * s;
+  out[1] = axis[1] * s;
+  out[2] = axis[2] * s;
+  out[3] = Math.cos(angle / 2);
+  return out;
 }
 
 /** a·b: b applied first, then a. */
 export function mul(a: Readonly<Quat>, b: Readonly<Quat>): Quat {
+  return mulInto([0, 0, 0, 0], a, b);
+}
+
+/** a·b written into `out`, which may be a or b. */
+export function mulInto(out: Quat, a: Readonly<Quat>, b: Readonly<Quat>): Quat {
   // Indexed reads, not destructuring: this is the hottest function of synthesis, and destructuring
-  // runs the array iterator where V8 cannot prove the tuple's shape.
+  // runs the array iterator where V8 cannot prove the tuple's shape. All read before any write.
   const ax = a[0], ay = a[1], az = a[2], aw = a[3];
   const bx = b[0], by = b[1], bz = b[2], bw = b[3];
-  return [
-    aw * bx + ax * bw + ay * bz - az * by,
-    aw * by - ax * bz + ay * bw + az * bx,
-    aw * bz + ax * by - ay * bx + az * bw,
-    aw * bw - ax * bx - ay * by - az * bz,
-  ];
+  out[0] = aw * bx + ax * bw + ay * bz - az * by;
+  out[1] = aw * by - ax * bz + ay * bw + az * bx;
+  out[2] = aw * bz + ax * by - ay * bx + az * bw;
+  out[3] = aw * bw - ax * bx - ay * by - az * bz;
+  return out;
 }
 
 export function conjugate(q: Readonly<Quat>): Quat {
   return [-q[0], -q[1], -q[2], q[3]];
 }
 
+/** conj(a)·b written into `out` (the turn from a to b), which may be a or b. */
+export function conjugateMulInto(out: Quat, a: Readonly<Quat>, b: Readonly<Quat>): Quat {
+  const ax = -a[0], ay = -a[1], az = -a[2], aw = a[3];
+  const bx = b[0], by = b[1], bz = b[2], bw = b[3];
+  out[0] = aw * bx + ax * bw + ay * bz - az * by;
+  out[1] = aw * by - ax * bz + ay * bw + az * bx;
+  out[2] = aw * bz + ax * by - ay * bx + az * bw;
+  out[3] = aw * bw - ax * bx - ay * by - az * bz;
+  return out;
+}
+
 export function normalize(q: Readonly<Quat>): Quat {
+  return normalizeInto([0, 0, 0, 0], q);
+}
+
+/** normalize written into `out`, which may be q. */
+export function normalizeInto(out: Quat, q: Readonly<Quat>): Quat {
   const n = Math.hypot(q[0], q[1], q[2], q[3]) || 1;
-  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+  out[0] = q[0] / n;
+  out[1] = q[1] / n;
+  out[2] = q[2] / n;
+  out[3] = q[3] / n;
+  return out;
 }
 
 /** Rotates vector v by q. Example: rotate(axisAngle([0, 0, 1], Math.PI / 2), [1, 0, 0]) ≈ [0, 1, 0] */
 export function rotate(q: Readonly<Quat>, v: Readonly<Vec3>): Vec3 {
+  return rotateInto([0, 0, 0], q, v);
+}
+
+/** rotate written into `out`, which may be v. */
+export function rotateInto(out: Vec3, q: Readonly<Quat>, v: Readonly<Vec3>): Vec3 {
   const x = q[0], y = q[1], z = q[2], w = q[3];
+  const vx = v[0], vy = v[1], vz = v[2];
   // t = 2·(q.xyz × v); v' = v + w·t + q.xyz × t
-  const tx = 2 * (y * v[2] - z * v[1]);
-  const ty = 2 * (z * v[0] - x * v[2]);
-  const tz = 2 * (x * v[1] - y * v[0]);
-  return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
+  const tx = 2 * (y * vz - z * vy);
+  const ty = 2 * (z * vx - x * vz);
+  const tz = 2 * (x * vy - y * vx);
+  out[0] = vx + w * tx + (y * tz - z * ty);
+  out[1] = vy + w * ty + (z * tx - x * tz);
+  out[2] = vz + w * tz + (x * ty - y * tx);
+  return out;
 }
 
 /** Spherical linear interpolation, shortest path. */
@@ -78,24 +120,41 @@ export function fromTo(from: Readonly<Vec3>, to: Readonly<Vec3>): Quat {
 
 /** Rotation whose columns are the given orthonormal axes (images of X, Y, Z). */
 export function fromBasis(x: Readonly<Vec3>, y: Readonly<Vec3>, z: Readonly<Vec3>): Quat {
+  return fromBasisInto([0, 0, 0, 0], x, y, z);
+}
+
+/** fromBasis written into `out`. */
+export function fromBasisInto(out: Quat, x: Readonly<Vec3>, y: Readonly<Vec3>, z: Readonly<Vec3>): Quat {
   const m00 = x[0], m10 = x[1], m20 = x[2];
   const m01 = y[0], m11 = y[1], m21 = y[2];
   const m02 = z[0], m12 = z[1], m22 = z[2];
   const trace = m00 + m11 + m22;
   if (trace > 0) {
     const s = 0.5 / Math.sqrt(trace + 1);
-    return normalize([(m21 - m12) * s, (m02 - m20) * s, (m10 - m01) * s, 0.25 / s]);
-  }
-  if (m00 > m11 && m00 > m22) {
+    out[0] = (m21 - m12) * s;
+    out[1] = (m02 - m20) * s;
+    out[2] = (m10 - m01) * s;
+    out[3] = 0.25 / s;
+  } else if (m00 > m11 && m00 > m22) {
     const s = 2 * Math.sqrt(1 + m00 - m11 - m22);
-    return normalize([0.25 * s, (m01 + m10) / s, (m02 + m20) / s, (m21 - m12) / s]);
-  }
-  if (m11 > m22) {
+    out[0] = 0.25 * s;
+    out[1] = (m01 + m10) / s;
+    out[2] = (m02 + m20) / s;
+    out[3] = (m21 - m12) / s;
+  } else if (m11 > m22) {
     const s = 2 * Math.sqrt(1 + m11 - m00 - m22);
-    return normalize([(m01 + m10) / s, 0.25 * s, (m12 + m21) / s, (m02 - m20) / s]);
+    out[0] = (m01 + m10) / s;
+    out[1] = 0.25 * s;
+    out[2] = (m12 + m21) / s;
+    out[3] = (m02 - m20) / s;
+  } else {
+    const s = 2 * Math.sqrt(1 + m22 - m00 - m11);
+    out[0] = (m02 + m20) / s;
+    out[1] = (m12 + m21) / s;
+    out[2] = 0.25 * s;
+    out[3] = (m10 - m01) / s;
   }
-  const s = 2 * Math.sqrt(1 + m22 - m00 - m11);
-  return normalize([(m02 + m20) / s, (m12 + m21) / s, 0.25 * s, (m10 - m01) / s]);
+  return normalizeInto(out, out);
 }
 
 /** Angle in radians between two rotations. */
