@@ -50,7 +50,7 @@ export default defineConfig({
         // woff2: the SignWriting fonts' chunks (public/fonts/, 610 files of 0.8–18.5 kB, 3.3 MB), all
         // precached for the kiosk by the worker once installed, after the first view; a visitor's page
         // itself fetches only the chunks of the signs it shows.
-        globPatterns: ['**/*.{js,css,html,woff2,glb,json,png,svg,webmanifest}'],
+        globPatterns: ['**/*.{js,css,html,woff2,glb,bin,json,png,svg,webmanifest}'],
         // An avatar is up to 1.8 MB: all must be precached.
         maximumFileSizeToCacheInBytes: 12 * 1024 * 1024,
         // Only the site: the element and the package built beside it are not the app's.

@@ -16,7 +16,7 @@ import { SENTENCE } from '../tests/fixtures/sentence.ts';
 
 const dir = resolve(import.meta.dirname, '../public/avatars');
 const profile = JSON.parse(readFileSync(`${dir}/ada.json`, 'utf8')) as AvatarProfile;
-const data = avatarData(await loadAvatar(readFileSync(`${dir}/ada.glb`), profile));
+const data = avatarData(await loadAvatar(readFileSync(`${dir}/ada.glb`), profile, { file: (uri) => readFileSync(`${dir}/${uri}`) }));
 const mb = (n: number) => `${(n / 1e6).toFixed(2)} MB`;
 /** Vertices keyed by each face_ or seam_ CoordinateInterpolator of a VRML file. */
 const keyedVertices = (wrl: string, kind: 'face' | 'seam') => [...wrl.matchAll(new RegExp(`DEF ${kind}_\\d+ CoordinateInterpolator \\{ key \\[ ([^\\]]*) \\] keyValue \\[ ([^\\]]*) \\]`, 'g'))].map((m) => m[2]!.split(',').length / m[1]!.trim().split(' ').length);

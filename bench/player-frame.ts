@@ -25,7 +25,7 @@ const signs = parseSpml(readFileSync(spml, 'utf8'))
   .entries.flatMap((e) => (e.sign && /S3[0-5][0-9a-f]/.test(e.fsw ?? '') && /S2[2-9a-f][0-9a-f]/.test(e.fsw ?? '') ? [e.sign] : []))
   .slice(0, 8);
 const clip = synthesize(signs);
-const avatar = await loadAvatar(new Uint8Array(readFileSync(resolve(root, 'public/avatars/ada.glb'))), JSON.parse(readFileSync(resolve(root, 'public/avatars/ada.json'), 'utf8')) as AvatarProfile);
+const avatar = await loadAvatar(new Uint8Array(readFileSync(resolve(root, 'public/avatars/ada.glb'))), JSON.parse(readFileSync(resolve(root, 'public/avatars/ada.json'), 'utf8')) as AvatarProfile, { file: (uri) => readFileSync(resolve(root, 'public/avatars', uri)) });
 
 const target = new EventTarget();
 let frames = 0;

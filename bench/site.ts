@@ -52,7 +52,7 @@ function build(): { dir: string; temporary: boolean } {
 }
 
 // ---- static server -------------------------------------------------------------------------------
-const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.json': 'application/json', '.webmanifest': 'application/manifest+json', '.svg': 'image/svg+xml', '.png': 'image/png', '.glb': 'model/gltf-binary', '.ttf': 'font/ttf', '.woff2': 'font/woff2', '.wasm': 'application/wasm' };
+const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.json': 'application/json', '.webmanifest': 'application/manifest+json', '.svg': 'image/svg+xml', '.png': 'image/png', '.glb': 'model/gltf-binary', '.bin': 'application/octet-stream', '.ttf': 'font/ttf', '.woff2': 'font/woff2', '.wasm': 'application/wasm' };
 /** Already compressed: sent as they are (a host's gzip leaves them alone too). */
 const STORED = new Set(['.png', '.woff2']);
 
@@ -293,7 +293,7 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
     kb: kb(before),
     requests: before.length,
     fontsKb: kb(before.filter((s) => /\.(ttf|woff2?)$/.test(s.url))),
-    avatarKb: kb(before.filter((s) => /\.glb$/.test(s.url))),
+    avatarKb: kb(before.filter((s) => /\/avatars\/.*\.(glb|bin)$/.test(s.url))), // the glb and, if fetched before the draw, its face morphs
     edits,
     frameP50: pct(frames.all, 50),
     frameP90: pct(frames.all, 90),
@@ -356,7 +356,7 @@ async function main() {
   console.log(`site bench: ${RUNS} cold runs, #text=hello, median (min–max); gzip bodies as the server sent them`);
   console.log(`  bytes before the avatar is first drawn   ${fmt(col('kb'), 0, ' KB')} in ${fmt(col('requests'))} requests`);
   console.log(`    of which SignWriting fonts            ${fmt(col('fontsKb'), 0, ' KB')}`);
-  console.log(`    of which the avatar (.glb)            ${fmt(col('avatarKb'), 0, ' KB')}`);
+  console.log(`    of which the avatar (.glb, .bin)      ${fmt(col('avatarKb'), 0, ' KB')}`);
   console.log(`  navigation → first avatar draw           ${fmt(col('drawMs'), 0, ' ms')} (signal: ${[...new Set(runs.map((r) => r.signal))].join(', ')})`);
   for (const kind of ['ui', 'url'])
     console.log(`  edit → new clip drawn, ${kind === 'ui' ? 'UI (typing, debounced)' : 'URL #fsw= (no debounce)'}  ${[1, 2, 3].map((n) => `${n} sign${n > 1 ? 's' : ''} ${fmt(runs.map((r) => r.edits[`${kind} ${n}`] ?? null), 0, ' ms')}`).join(' / ')}`);

@@ -13,7 +13,7 @@ if (signs.length !== 1 || diagnostics.length !== 0 || !(clip.frameCount > 0)) {
 }
 // signwriting-avatar/avatar: ada loaded in Node with the package's three.js, the clip as an AnimationClip.
 const avatarLib = await import('signwriting-avatar/avatar');
-const ada = await avatarLib.loadAvatar(readFileSync('public/avatars/ada.glb'), JSON.parse(readFileSync('public/avatars/ada.json', 'utf8')));
+const ada = await avatarLib.loadAvatar(readFileSync('public/avatars/ada.glb'), JSON.parse(readFileSync('public/avatars/ada.json', 'utf8')), { file: (uri) => readFileSync(`public/avatars/${uri}`) });
 const animation = avatarLib.fbaAnimationClip(ada, clip);
 if (!(animation.tracks.length > 0 && animation.tracks.some((t) => t.name.endsWith('.quaternion')))) {
   console.error('package: signwriting-avatar/avatar gave an AnimationClip without joint tracks', animation.tracks.length);

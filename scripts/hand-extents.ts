@@ -49,7 +49,7 @@ interface Measured {
 
 async function measure(name: 'ada' | 'ben', signs: readonly Sign[]): Promise<Measured> {
   const profile = JSON.parse(readFileSync(path.join(root, `public/avatars/${name}.json`), 'utf8')) as AvatarProfile;
-  const avatar = await loadAvatar(new Uint8Array(readFileSync(path.join(root, `public/avatars/${name}.glb`))), profile);
+  const avatar = await loadAvatar(new Uint8Array(readFileSync(path.join(root, `public/avatars/${name}.glb`))), profile, { file: (uri) => readFileSync(path.join(root, 'public/avatars', uri)) });
   avatar.reset();
   const rest = restLandmarks(avatar);
   const corners: [Vector3, Vector3] = [new Vector3(...avatar.jointPosition('l_mouth_corner')), new Vector3(...avatar.jointPosition('r_mouth_corner'))];

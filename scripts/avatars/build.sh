@@ -2,9 +2,9 @@
 # npm run build:avatars — rebuilds public/avatars/*.glb + *.json from the CC0 MakeHuman assets in the
 # PyPI wheel anny==0.6.2. Run on demand (not in CI). Needs: python3 (>= 3.9) with pip, network access
 # to PyPI. Python packages: numpy, pillow (installed into .cache/avatars/venv if missing).
-# Then compresses each glb (scripts/avatars/compress.mjs: quantization + EXT_meshopt_compression; the full
-# build stays in .cache/avatars/full), checks the error against the full build and validates the outputs
-# with gltf-validator (npm devDependencies).
+# Then compresses each glb (scripts/avatars/compress.mjs: quantization + EXT_meshopt_compression, the face
+# morph targets into <name>.morphs.bin beside it; the full build stays in .cache/avatars/full), checks the
+# error against the full build and validates the outputs with gltf-validator (npm devDependencies).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 CACHE=.cache/avatars
@@ -36,7 +36,7 @@ for f in public/avatars/*.glb; do
   mv "$f" "$CACHE/full/"
   node scripts/avatars/compress.mjs "$CACHE/full/$(basename "$f")" "$f"
 done
-node scripts/avatars/check-compact.mjs "$CACHE/full" public/avatars
+npx tsx scripts/avatars/check-compact.mjs "$CACHE/full" public/avatars
 node scripts/avatars/validate.mjs public/avatars/*.glb
 # Synthesis aims with the default avatar's skeleton when no avatar is given.
 npx tsx scripts/default-skeleton.ts

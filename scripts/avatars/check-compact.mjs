@@ -1,10 +1,15 @@
 // How far the compact avatars (scripts/avatars/compress.mjs) are from the meshes the Python build wrote.
-// Usage: node scripts/avatars/check-compact.mjs <dir of full glbs> <dir of compact glbs> [name ...]
-// Prints per avatar: raw and gzip bytes of both files, decode time in Node (GLTFLoader.parse, median of
-// 7 runs), and the largest vertex error in mm — at rest, posed (shoulders, elbows, wrists, fingers, head
-// turned), and the error of every morph target's displacement at weight 1 — and of normals in degrees.
-// Exits 1 when a position error exceeds LIMIT_MM (what the avatar tests can notice is ≥ 0.1 mm) or
-// the decoded compact file has gltf-validator errors.
+// Usage: npx tsx scripts/avatars/check-compact.mjs <dir of full glbs> <dir of compact glbs> [name ...]
+// (tsx: it loads the compact files with the app's own loader, src/avatar/load.ts.)
+// Prints per avatar: raw and gzip bytes of the full build and of the compact glb (what the first draw
+// needs) and its <name>.morphs.bin (the face, attached after), decode time in Node (GLTFLoader.parse of
+// the whole avatar, median of 7 runs), and the largest vertex error in mm — at rest, posed (shoulders,
+// elbows, wrists, fingers, head turned), and the error of every morph target's displacement at weight 1
+// — and of normals in degrees. The compact avatar is loaded as the app loads it: the glb alone, bound,
+// then the morph targets attached from the .bin (LoadOptions.morphsAfter).
+// Exits 1 when a position error exceeds LIMIT_MM (what the avatar tests can notice is ≥ 0.1 mm), when
+// the glb itself holds morph target data or cannot be drawn without the .bin, or when the compact
+// avatar (its streams decoded) has gltf-validator errors.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { MeshoptDecoder } from 'three/examples/jsm/libs/meshopt_decoder.module.js';
@@ -15,10 +20,12 @@ import validator from 'gltf-validator';
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
+import { loadAvatar, morphsLoaded } from '../../src/avatar/load.ts';
+import { deferTargets, embedBuffers, externalUris, readGlb } from '../../src/avatar/glb.ts';
 
 const LIMIT_MM = 0.1;
 const [fullDir, compactDir, ...only] = process.argv.slice(2);
-if (!fullDir || !compactDir) throw new Error('usage: node scripts/avatars/check-compact.mjs <full dir> <compact dir> [name ...]');
+if (!fullDir || !compactDir) throw new Error('usage: npx tsx scripts/avatars/check-compact.mjs <full dir> <compact dir> [name ...]');
 const names = only.length ? only : fs.readdirSync(compactDir).filter((f) => f.endsWith('.glb')).map((f) => f.slice(0, -4));
 
 const parse = (bytes) => new Promise((res, rej) => {
@@ -112,12 +119,27 @@ async function decodedErrors(bytes) {
   return report.issues.messages.filter((m) => m.severity === 0).map((m) => `${m.code} ${m.pointer}`);
 }
 
+/** Problems of the split: the glb must draw alone and hold no morph target data (all in the .bin). */
+function splitProblems(glb) {
+  const split = deferTargets(glb);
+  if (!split) return ['the glb cannot be drawn without its external files, or keeps its morph targets in itself'];
+  const { json } = readGlb(split.glb); // the targets left are those whose data is in the glb
+  const inGlb = (json.meshes ?? []).flatMap((m) => m.primitives.flatMap((p) => (p.targets ?? []).flatMap((t) => Object.values(t))));
+  return inGlb.length ? [`${inGlb.length} morph target accessors kept in the glb`] : [];
+}
+
 let failed = false;
 for (const name of names) {
   const fullBytes = fs.readFileSync(path.join(fullDir, `${name}.glb`));
-  const compactBytes = fs.readFileSync(path.join(compactDir, `${name}.glb`));
+  const glb = fs.readFileSync(path.join(compactDir, `${name}.glb`));
+  const uris = externalUris(readGlb(glb).json);
+  const files = Object.fromEntries(uris.map((u) => [u, fs.readFileSync(path.join(compactDir, u))]));
+  const compactBytes = embedBuffers(glb, files);
   const gz = (b) => zlib.gzipSync(b, { level: 9 }).byteLength;
-  const [full, compact] = [await parse(fullBytes), await parse(compactBytes)];
+  const profile = JSON.parse(fs.readFileSync(path.join(compactDir, `${name}.json`), 'utf8'));
+  const avatar = await loadAvatar(glb, profile, { file: (u) => files[u], morphsAfter: Promise.resolve() });
+  await morphsLoaded(avatar);
+  const [full, compact] = [await parse(fullBytes), { scene: avatar.scene }];
   const fm = meshes(full), cm = meshes(compact);
   if (fm.length !== cm.length) throw new Error(`${name}: ${fm.length} vs ${cm.length} primitives`);
   const pairs = fm.map((f, k) => ({ f, c: cm[k], map: match(f, cm[k]) }));
@@ -146,14 +168,15 @@ for (const name of names) {
     }
   }
   const [fullMs, compactMs] = [await decodeMs(fullBytes), await decodeMs(compactBytes)];
-  console.log(`${name}: ${fullBytes.byteLength} B raw / ${gz(fullBytes)} B gzip → ${compactBytes.byteLength} B raw / ${gz(compactBytes)} B gzip;`
+  const sizes = [[`${name}.glb`, glb], ...Object.entries(files)].map(([f, b]) => `${f} ${b.byteLength} B raw / ${gz(b)} B gzip`).join(' + ');
+  console.log(`${name}: ${fullBytes.byteLength} B raw / ${gz(fullBytes)} B gzip → ${sizes} (total ${gz(glb) + Object.values(files).reduce((s, b) => s + gz(b), 0)} B gzip);`
     + ` decode ${fullMs.toFixed(1)} → ${compactMs.toFixed(1)} ms;`
     + ` max error: rest ${err.rest.toFixed(4)} mm, posed ${err.posed.toFixed(4)} mm, morph delta ${err.morph.toFixed(4)} mm, normal ${err.normalDeg.toFixed(2)}°`);
   const errors = await decodedErrors(compactBytes);
-  console.log(`${name}: gltf-validator on the decoded compact file: ${errors.length} errors ${errors.join(', ')}`);
-  if (Math.max(err.rest, err.posed, err.morph) > LIMIT_MM || errors.length) failed = true;
+  console.log(`${name}: gltf-validator on the decoded compact avatar (glb and .bin): ${errors.length} errors ${errors.join(', ')}`);
+  const split = splitProblems(glb);
+  console.log(`${name}: the glb draws alone, its morph targets all in ${uris.join(', ') || '(none)'}: ${split.length ? split.join('; ') : 'yes'}`);
+  if (Math.max(err.rest, err.posed, err.morph) > LIMIT_MM) console.error(`${name}: a position error exceeds ${LIMIT_MM} mm`);
+  if (Math.max(err.rest, err.posed, err.morph) > LIMIT_MM || errors.length || split.length) failed = true;
 }
-if (failed) {
-  console.error(`a position error exceeds ${LIMIT_MM} mm`);
-  process.exit(1);
-}
+if (failed) process.exit(1);

@@ -1,5 +1,5 @@
 // The last step of the avatar build (scripts/avatars/build.sh): makes the compact glb the app fetches.
-// Usage: node scripts/avatars/compress.mjs <in.glb> <out.glb>
+// Usage: node scripts/avatars/compress.mjs <in.glb> <out.glb>   (also writes <out>.morphs.bin beside it)
 //
 // What it does, and why (issue 13: a smaller avatar download; the avatar tests hold):
 // - Vertices reordered for the index codec (meshopt reorder), which also shortens every attribute stream.
@@ -18,11 +18,18 @@
 // - Every bufferView compressed with EXT_meshopt_compression; three's MeshoptDecoder (src/avatar/load.ts
 //   gltfLoader()) decodes it. Node tree, names, extras (sites) and materials are kept as built; there are
 //   no textures. scripts/avatars/check-compact.mjs measures the error against the full build.
+// - The morph target deltas (the face, ~115 KB gzip of ~310: not needed to draw the rest pose) go into a
+//   second glTF buffer, the external file `<name>.morphs.bin` beside the glb (buffers[1].uri). The glb
+//   and that file are one standard glTF asset (any glTF reader given both loads the full avatar); the
+//   app draws the avatar from the glb alone and attaches the face once the .bin arrives
+//   (src/avatar/load.ts, LoadOptions.morphsAfter). gltf-transform writes no GLB with two buffers, so
+//   the GLB container is assembled here (glTF 2.0 §4.4: the BIN chunk is buffers[0], which has no uri).
 import { NodeIO, PropertyType } from '@gltf-transform/core';
 import { EXTMeshoptCompression, KHRMeshQuantization } from '@gltf-transform/extensions';
 import { dedup, prune, reorder } from '@gltf-transform/functions';
 import { MeshoptEncoder } from 'meshoptimizer';
 import fs from 'node:fs';
+import path from 'node:path';
 
 const POSITION_STEP = 2 ** -14; // metres: 0.061 mm, a 15-bit grid over the 1.8 m height
 const WEIGHT_BITS = 12;
@@ -68,7 +75,29 @@ function quantizeWeights(accessor) {
   accessor.setArray(dst).setNormalized(true);
 }
 
-export async function compress(input) {
+/** GLB 2.0 bytes from glTF JSON whose buffers[0] is `bin` (its uri dropped); chunks padded to 4 bytes. */
+function glbOf(json, bin) {
+  const text = Buffer.from(JSON.stringify(json));
+  const jsonChunk = Buffer.concat([text, Buffer.alloc((4 - (text.length % 4)) % 4, 0x20)]);
+  const binChunk = Buffer.concat([bin, Buffer.alloc((4 - (bin.length % 4)) % 4)]);
+  const header = Buffer.alloc(12);
+  header.writeUInt32LE(0x46546c67, 0);
+  header.writeUInt32LE(2, 4);
+  header.writeUInt32LE(12 + 8 + jsonChunk.length + 8 + binChunk.length, 8);
+  const chunk = (type, body) => {
+    const h = Buffer.alloc(8);
+    h.writeUInt32LE(body.length, 0);
+    h.writeUInt32LE(type, 4);
+    return [h, body];
+  };
+  return Buffer.concat([header, ...chunk(0x4e4f534a, jsonChunk), ...chunk(0x004e4942, binChunk)]);
+}
+
+/**
+ * The compact avatar: `{ glb, morphsUri, morphs }` — the glb (everything but the morph deltas) and
+ * the bytes of its external buffer `morphsUri` (`<name>.morphs.bin`, the deltas).
+ */
+export async function compress(input, name) {
   await MeshoptEncoder.ready;
   const io = new NodeIO().registerExtensions([EXTMeshoptCompression, KHRMeshQuantization]).registerDependencies({ 'meshopt.encoder': MeshoptEncoder });
   const doc = await io.readBinary(new Uint8Array(input));
@@ -94,17 +123,32 @@ export async function compress(input) {
     prune({ propertyTypes: [PropertyType.ACCESSOR], keepAttributes: true, keepIndices: true, keepLeaves: true }),
     dedup({ propertyTypes: [PropertyType.ACCESSOR] }),
   );
+  const morphsUri = `${name}.morphs.bin`;
+  const morphBuffer = doc.createBuffer('morphs').setURI(morphsUri);
+  for (const d of root.listAccessors()) if (onlyMorphTargetData(d)) d.setBuffer(morphBuffer);
   doc.createExtension(KHRMeshQuantization).setRequired(true);
   doc.createExtension(EXTMeshoptCompression).setRequired(true).setEncoderOptions({ method: EXTMeshoptCompression.EncoderMethod.FILTER });
-  return io.writeBinary(doc);
+  const { json, resources } = await io.writeJSON(doc, { format: 'GLTF', basename: name });
+  const [main, morphs] = json.buffers;
+  if (morphs?.uri !== morphsUri || !main?.uri) throw new Error('expected the main buffer first, then the morph deltas');
+  const bin = Buffer.from(resources[main.uri]);
+  delete main.uri;
+  return { glb: glbOf(json, bin), morphsUri, morphs: Buffer.from(resources[morphsUri]) };
+}
+
+/** True for an accessor that only morph targets use. */
+function onlyMorphTargetData(accessor) {
+  const parents = accessor.listParents().filter((p) => p.propertyType !== PropertyType.ROOT);
+  return parents.length > 0 && parents.every((p) => p.propertyType === PropertyType.PRIMITIVE_TARGET);
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
   const [input, output] = process.argv.slice(2);
   if (!input || !output) throw new Error('usage: node scripts/avatars/compress.mjs <in.glb> <out.glb>');
-  const out = await compress(fs.readFileSync(input));
-  fs.writeFileSync(output, out);
-  console.log(`${output}: ${fs.statSync(input).size} → ${out.byteLength} bytes`);
+  const out = await compress(fs.readFileSync(input), path.basename(output, '.glb'));
+  fs.writeFileSync(output, out.glb);
+  fs.writeFileSync(path.join(path.dirname(output), out.morphsUri), out.morphs);
+  console.log(`${output}: ${fs.statSync(input).size} → ${out.glb.byteLength} bytes + ${out.morphsUri} ${out.morphs.byteLength} bytes`);
 }
 
 

@@ -3,8 +3,8 @@
 // object (`View`, main.ts); without WebGL the stage stays null and the rest of the page works.
 import type { Avatar } from '../avatar/binding.ts';
 import type { CameraPreset, Stage } from '../player/stage.ts';
-import { avatarDrawn } from './first-view.ts';
-import { avatarFiles } from './avatar-files.ts';
+import { avatarDrawn, firstView } from './first-view.ts';
+import { avatarFile, avatarFiles } from './avatar-files.ts';
 
 /** The part of the page's state this module sets. */
 export interface View {
@@ -81,13 +81,25 @@ export async function loadAvatarNamed(view: View, name: string, loading: HTMLEle
   if (!stage) return null;
   loading.hidden = false;
   try {
-    const [{ loadAvatar }, files] = await Promise.all([import('../avatar/load.ts'), avatarFiles(name)]);
-    const next = await loadAvatar(files.glb, files.profile);
+    const [{ loadAvatar, morphsLoaded }, files] = await Promise.all([import('../avatar/load.ts'), avatarFiles(name)]);
+    // The face morphs (<name>.morphs.bin, 117 KB gzip) are fetched after the first draw, which needs
+    // only the glb; until they are in, the face rests (the clip's FAP weights apply once they are).
+    const next = await loadAvatar(files.glb, files.profile, { file: avatarFile, morphsAfter: firstView });
     // Shaders compile while the page stays responsive; a failure here is the first draw's to report.
     await stage.compile(next).catch(() => undefined);
     view.avatar = next;
     stage.setAvatar(next);
     drawNow(view); // the rest pose, before the dictionaries, fonts and curves arrive
+    morphsLoaded(next).then(
+      async () => {
+        if (view.avatar !== next) return;
+        await stage.compile(next).catch(() => undefined); // the morphing programs
+        stage.invalidate();
+        drawNow(view);
+        document.body.dataset.avatarMorphs = name; // a test's sign that the face can move
+      },
+      (error) => (playerStatus.textContent = `The avatar's face could not be loaded (it stays still): ${error instanceof Error ? error.message : String(error)}`),
+    );
     return next;
   } catch (error) {
     playerStatus.textContent = `The avatar could not be loaded: ${error instanceof Error ? error.message : String(error)}`;

@@ -409,6 +409,8 @@ for (const button of document.querySelectorAll<HTMLButtonElement>('[data-export]
     void panel.run(name, f.mime, async (progress, signal) => {
       let data = meshData.get(body);
       if (!data) {
+        // The face morphs arrive after the first draw (src/avatar/load.ts); the files carry them.
+        await (await import('../avatar/load.ts')).morphsLoaded(body);
         meshData.set(body, (data = avatarData(body))); // reads the rest pose: show the frame again
         body.applyFrame(shown, playback.frame);
         stage?.invalidate();

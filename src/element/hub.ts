@@ -91,7 +91,9 @@ class Hub {
     const key = `${glbUrl} ${profileUrl ?? ''}`;
     let loading = this.avatars.get(key);
     if (!loading) {
-      loading = Promise.all([fetchOk(glbUrl).then((r) => r.arrayBuffer()), profileUrl ? fetchOk(profileUrl).then((r) => r.json() as Promise<AvatarProfile>) : undefined]).then(([glb, profile]) => loadAvatar(glb, profile));
+      // A file the glb names (our avatars' face morphs, <name>.morphs.bin) is fetched beside it.
+      const file = (uri: string) => fetchOk(new URL(uri, new URL(glbUrl, document.baseURI)).href).then((r) => r.arrayBuffer());
+      loading = Promise.all([fetchOk(glbUrl).then((r) => r.arrayBuffer()), profileUrl ? fetchOk(profileUrl).then((r) => r.json() as Promise<AvatarProfile>) : undefined]).then(([glb, profile]) => loadAvatar(glb, profile, { file }));
       loading.catch(() => this.avatars.delete(key));
       this.avatars.set(key, loading);
     }

@@ -34,6 +34,9 @@ async function open(page: Page, hash: string) {
   await page.clock.install();
   await page.goto(`/${hash}`);
   await page.waitForFunction(() => document.body.dataset.clip !== undefined && window.__app?.jointPosition('mouth') !== null, null, { timeout: 30_000 });
+  // The face morphs are fetched after the first draw (public/avatars/<name>.morphs.bin): every face
+  // picture below is taken once they are attached, so the face moving shows they work when they arrive.
+  await page.waitForFunction(() => document.body.dataset.avatarMorphs !== undefined, null, { timeout: 30_000 });
   await pauseClockSoon(page);
 }
 

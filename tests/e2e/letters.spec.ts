@@ -99,7 +99,7 @@ async function sheet(page: Page, language: string, rows: readonly AlphabetRow[])
     const { synthesize } = await import(/* @vite-ignore */ '/src/keyframes/synthesize.ts' as string);
     const { handshapeOf } = await import(/* @vite-ignore */ '/src/interpret/handshape.ts' as string);
     const [glb, profile] = await Promise.all([fetch(`/avatars/${avatarName}.glb`).then((r) => r.arrayBuffer()), fetch(`/avatars/${avatarName}.json`).then((r) => r.json())]);
-    const avatar = await loadAvatar(glb, profile);
+    const avatar = await loadAvatar(glb, profile, { file: (uri: string) => fetch(`/avatars/${uri}`).then((r) => r.arrayBuffer()) });
     const scene = new three.Scene();
     scene.background = new three.Color(0xd9dde3);
     lightForSigning(scene);

@@ -49,6 +49,12 @@ test('the avatar is drawn first: its file is asked for with the page, fonts, dic
   const glb = requests.filter((r) => r.path === '/avatars/ada.glb');
   expect(glb, 'ada.glb fetched once (the preload was used)').toHaveLength(1);
   expect(glb[0]!.start).toBeLessThan(first(/\/src\/player\/stage\.ts$/)!.start);
+  // The face morphs are a file of their own (public/avatars/ada.morphs.bin), fetched once, after the
+  // draw: the glb the draw waits for holds no morph data (tests/unit/avatar/deferred-morphs.test.ts).
+  const morphs = requests.filter((r) => r.path === '/avatars/ada.morphs.bin');
+  expect(morphs, 'ada.morphs.bin fetched once').toHaveLength(1);
+  expect(morphs[0]!.start, 'the face morphs asked for after the avatar was drawn').toBeGreaterThan(drawn!);
+  await expect.poll(() => page.evaluate(() => document.body.dataset.avatarMorphs), { timeout: 10_000 }).toBe('ada');
   // The savers and exporters' page side is not loaded before one is asked for (the exporters
   // themselves are the Worker's: its module requests show in the page's timeline in development).
   expect(requests.filter((r) => r.path === '/src/app/export.ts')).toEqual([]);

@@ -111,7 +111,7 @@ async function load(name: string): Promise<void> {
     fetch(`/avatars/${name}.json`).then((r) => r.json() as Promise<AvatarProfile>),
   ]);
   if (avatar) scene.remove(avatar.scene);
-  avatar = await loadAvatar(glb, profile);
+  avatar = await loadAvatar(glb, profile, { file: (uri: string) => fetch(`/avatars/${uri}`).then((r) => r.arrayBuffer()) });
   avatar.scene.traverse((o) => {
     o.frustumCulled = false;
   });

@@ -15,7 +15,7 @@ const SORRY = 'M518x530S1f700494x500S21100484x492';
 
 async function main() {
   const seams = process.argv[2] === 'rigid' ? 'rigid' : 'keyed';
-  const data = avatarData(await loadAvatar(readFileSync('public/avatars/ada.glb'), JSON.parse(readFileSync('public/avatars/ada.json', 'utf8'))));
+  const data = avatarData(await loadAvatar(readFileSync('public/avatars/ada.glb'), JSON.parse(readFileSync('public/avatars/ada.json', 'utf8')), { file: (uri) => readFileSync(`public/avatars/${uri}`) }));
   const clip = synthesize(parseNotation(SORRY).signs);
   const track = poseTrack(clip, data);
   const joints = data.skeleton.joints;

@@ -32,7 +32,7 @@ async function main() {
   await X3D();
   const profile = (await (await fetch('/avatars/ada.json')).json()) as AvatarProfile;
   const glb = await (await fetch('/avatars/ada.glb')).arrayBuffer();
-  const avatar = await loadAvatar(glb, profile);
+  const avatar = await loadAvatar(glb, profile, { file: (uri: string) => fetch(`/avatars/${uri}`).then((r) => r.arrayBuffer()) });
   const clip = synthesize(parseNotation(fsw).signs);
   const data = avatarData(avatar);
   const text = format === 'x3d' ? exportX3d(clip, data) : exportVrml(clip, data);

@@ -2,7 +2,7 @@
 // glTF validity, size, H-Anim joint/site names, face-unit morphs, profile ↔ glb consistency and the
 // H-Anim default rest pose (metres, +Y up, faces +Z, arms down, palms toward the thighs).
 import { describe, it, expect, beforeAll } from 'vitest';
-import { readFileSync, readdirSync, statSync } from 'node:fs';
+import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import * as THREE from 'three';
 import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
@@ -10,6 +10,7 @@ import { gltfLoader } from '../../../src/avatar/load.ts';
 import type { AvatarProfile } from '../../../src/avatar/profile.ts';
 import validator from 'gltf-validator';
 import { HANIM_SITES } from '../../../tables/hanim-joints.ts';
+import { avatarFile, glbBytes } from './helpers.ts';
 
 const dir = join(process.cwd(), 'public/avatars');
 const names = readdirSync(dir).filter((f) => f.endsWith('.glb')).map((f) => f.slice(0, -4)).sort();
@@ -44,14 +45,14 @@ const MORPHS = [
   'tongueTipLeft', 'tongueTipRight', 'tongueTipUp', 'tongueTipDown', 'tongueUp', 'tongueDown',
 ];
 
-function load(buf: Buffer): Promise<GLTF> {
+function load(buf: Uint8Array): Promise<GLTF> {
   const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength) as ArrayBuffer;
   return new Promise((res, rej) => gltfLoader().parse(ab, '', res, rej));
 }
 
 describe.each(names)('avatar %s', (name) => {
   const file = join(dir, `${name}.glb`);
-  const bytes = readFileSync(file);
+  const bytes = glbBytes(name);
   const profile = JSON.parse(readFileSync(join(dir, `${name}.json`), 'utf8')) as AvatarProfile;
   let gltf: GLTF;
   const pos = (n: string): THREE.Vector3 => {
@@ -64,15 +65,15 @@ describe.each(names)('avatar %s', (name) => {
     gltf.scene.updateMatrixWorld(true);
   });
 
-  it('passes gltf-validator with 0 errors', async () => {
-    const report = await validator.validateBytes(new Uint8Array(bytes), { maxIssues: 100 });
+  it('passes gltf-validator with 0 errors (the glb with the files it names)', async () => {
+    const report = await validator.validateBytes(new Uint8Array(readFileSync(file)), { maxIssues: 100, externalResourceFunction: async (uri: string) => avatarFile(uri) });
     const errors = report.issues.messages.filter((m) => m.severity === 0);
     expect(errors).toEqual([]);
     expect(report.issues.numErrors).toBe(0);
   });
 
   it('is at most 3 MB', () => {
-    expect(statSync(file).size).toBeLessThanOrEqual(3 * 1024 * 1024);
+    expect(bytes.byteLength).toBeLessThanOrEqual(3 * 1024 * 1024);
   });
 
   it('has the H-Anim joints, with identity rest rotations, and the sites', () => {

@@ -2,14 +2,13 @@
 // neck). ada's long hair is the MakeHuman hair helper (ribbons from the crown); the build closes the cracks
 // between neighbouring ribbons and tucks their open edges onto the painted scalp (emit_glb.hair_cards).
 import { describe, it, expect, beforeAll } from 'vitest';
-import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
 import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { gltfLoader } from '../../../src/avatar/load.ts';
-import { AVATARS } from './helpers.ts';
+import { AVATARS, glbBytes } from './helpers.ts';
 
 function load(name: string): Promise<GLTF> {
-  const buf = readFileSync(`public/avatars/${name}.glb`);
+  const buf = glbBytes(name);
   const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength) as ArrayBuffer;
   return new Promise((res, rej) => gltfLoader().parse(ab, '', res, rej));
 }

@@ -3,6 +3,7 @@ import { readFileSync } from 'node:fs';
 import { BAPS, type BapName } from '../../../tables/bap.ts';
 import { FAPS, type FapName } from '../../../tables/fap.ts';
 import { loadAvatar } from '../../../src/avatar/load.ts';
+import { embedBuffers, externalUris, readGlb } from '../../../src/avatar/glb.ts';
 import type { Avatar } from '../../../src/avatar/binding.ts';
 import type { AvatarProfile } from '../../../src/avatar/profile.ts';
 import { createClip } from '../../../src/mpeg4/create-clip.ts';
@@ -12,8 +13,15 @@ import type { Vec3 } from '../../../src/kinematics/vec.ts';
 export const AVATARS = ['ada', 'ben'] as const;
 export type AvatarName = (typeof AVATARS)[number];
 
-export function glbBytes(name: AvatarName): Uint8Array {
-  return new Uint8Array(readFileSync(`public/avatars/${name}.glb`));
+/** A file beside the avatars (the glb names its morph file `<name>.morphs.bin` by uri): LoadOptions.file. */
+export function avatarFile(uri: string): Uint8Array {
+  return new Uint8Array(readFileSync(`public/avatars/${uri}`));
+}
+
+/** The whole avatar as one GLB: the committed glb with the files it names (its face morphs) embedded. */
+export function glbBytes(name: AvatarName | string): Uint8Array {
+  const glb = new Uint8Array(readFileSync(`public/avatars/${name}.glb`));
+  return embedBuffers(glb, Object.fromEntries(externalUris(readGlb(glb).json).map((uri) => [uri, avatarFile(uri)])));
 }
 
 export function profileOf(name: AvatarName): AvatarProfile {

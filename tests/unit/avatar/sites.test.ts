@@ -2,21 +2,20 @@
 // avatar, in the glb and the profile, on the right bone, with an outward unit normal; left and right mirror;
 // and each lies on the body part its name says (ordering of the face landmarks, arm and hand places).
 import { describe, it, expect, beforeAll } from 'vitest';
-import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
 import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { gltfLoader } from '../../../src/avatar/load.ts';
 import { HANIM_JOINTS, HANIM_SITES, type HAnimSiteName } from '../../../tables/hanim-joints.ts';
 import { skeletonFromProfile } from '../../../src/avatar/profile.ts';
 import type { Vec3 } from '../../../src/kinematics/vec.ts';
-import { AVATARS, profileOf, sub, dot } from './helpers.ts';
+import { AVATARS, glbBytes, profileOf, sub, dot } from './helpers.ts';
 
 type V = [number, number, number];
 const SIDES = [['l', 1], ['r', -1]] as const;
 const NAMES = Object.keys(HANIM_SITES) as HAnimSiteName[];
 
 function load(name: string): Promise<GLTF> {
-  const buf = readFileSync(`public/avatars/${name}.glb`);
+  const buf = glbBytes(name);
   const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength) as ArrayBuffer;
   return new Promise((res, rej) => gltfLoader().parse(ab, '', res, rej));
 }
