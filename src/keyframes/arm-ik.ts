@@ -3,7 +3,7 @@
 // the elbow's swivel chosen among natural positions so the wrist stays within its range; the wrist
 // takes the remaining turn. The paper names contact as its main open problem; this closes it.
 import { JOINT_BAPS, decomposeY } from '../kinematics/bap-rotation.ts';
-import { IDENTITY, angleBetween, axisAngle, axisAngleInto, conjugate, conjugateMulInto, fromBasis, fromBasisInto, mul, mulInto, rotate, rotateInto, type Quat } from '../kinematics/quat.ts';
+import { IDENTITY, angleBetween, axisAngleInto, conjugate, conjugateMulInto, fromBasis, fromBasisInto, mul, mulInto, rotate, rotateInto, type Quat } from '../kinematics/quat.ts';
 import { add, cross, crossInto, dot, length, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
 import type { Pose, Skeleton } from '../kinematics/skeleton.ts';
 import type { HandSide } from '../interpret/plan.ts';
@@ -88,7 +88,6 @@ export interface ArmSolution {
   turnMiss: number;
 }
 
-const elbowRotation = (phi: number): Quat => axisAngle([-1, 0, 0], phi);
 
 /**
  * Elbow flexion φ (about −X) that puts the wrist `distance` from the shoulder, in closed form:
@@ -151,7 +150,7 @@ interface WristGoal {
   /** Unit direction of the natural elbow (down and out), perpendicular to v1. */
   pole: Vec3;
   inverseParent: Quat;
-  unrolled: { bend: Quat; fromRest: Quat };
+  unrolled: UpperArm;
   hand: Quat;
   asked: Readonly<Quat>;
 }
@@ -168,7 +167,7 @@ function wristGoal(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget:
   // The forearm's roll moves the wrist a little (the forearm is not exactly on its twist axis):
   // solve the bend with no roll, find the roll, and solve the bend again with it. The unrolled
   // bend is the same for every swivel.
-  return { chain, distance, v1, pole, inverseParent: conjugate(parent), unrolled: upperArm(chain, IDENTITY, distance), hand, asked };
+  return { chain, distance, v1, pole, inverseParent: conjugate(parent), unrolled: upperArm({ bend: quat(), fromRest: quat() }, chain, IDENTITY, distance), hand, asked };
 }
 
 const quat = (): Quat => [0, 0, 0, 1];
@@ -207,31 +206,64 @@ function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: nu
   return best!;
 }
 
-/** The last rolled upper arm solved: the forearm's twist is often at a limit for many swivels in a
- * row (clamped to the same value), and the bend then is the same. */
-let lastRolled: { chain: ArmChain; twist: number; distance: number; arm: ReturnType<typeof upperArm> } | undefined;
+/** The last rolled upper arm solved (into ROLLED): the forearm's twist is often at a limit for many
+ * swivels in a row (clamped to the same value), and the bend then is the same. */
+let lastRolled: { chain: ArmChain; twist: number; distance: number } | undefined;
+const ROLLED: UpperArm = { bend: quat(), fromRest: quat() };
 
-/** upperArm with the forearm rolled by `twist` (forearmTwist's BAP-signed pronation, radians). */
-function rolledArm(chain: ArmChain, twist: number, distance: number): ReturnType<typeof upperArm> {
+/** upperArm with the forearm rolled by `twist` (forearmTwist's BAP-signed pronation, radians), in
+ * arrays that the next call writes over. */
+function rolledArm(chain: ArmChain, twist: number, distance: number): UpperArm {
   const last = lastRolled;
-  if (last && last.chain === chain && Object.is(last.twist, twist) && Object.is(last.distance, distance)) return last.arm;
-  const arm = upperArm(chain, axisAngle(Y_AXIS, twist * FOREARM_BAPS[chain.side].elbow.sign.y), distance);
-  lastRolled = { chain, twist, distance, arm };
-  return arm;
+  if (last && last.chain === chain && Object.is(last.twist, twist) && Object.is(last.distance, distance)) return ROLLED;
+  upperArm(ROLLED, chain, axisAngleInto(U.roll, Y_AXIS, twist * FOREARM_BAPS[chain.side].elbow.sign.y), distance);
+  lastRolled = { chain, twist, distance };
+  return ROLLED;
 }
+
+interface UpperArm {
+  bend: Quat;
+  fromRest: Quat;
+}
+
+const ELBOW_AXIS: Vec3 = [-1, 0, 0];
+/** rolledArm's and upperArm's scratch. */
+const U = { roll: quat(), fore: vec(), b: vec(), u1: vec(), u2: vec(), u3: vec() };
 
 /**
  * The elbow bend (local) that puts the wrist `distance` from the shoulder with the forearm rolled by
  * `roll`, and the turn from the default pose's upper-arm frame (along shoulder→wrist, the elbow off
  * that line) to the swivel frame's axes: the upper arm's world rotation is swivelFrame · fromRest.
+ * Written into `out`.
  */
-function upperArm(chain: ArmChain, roll: Readonly<Quat>, distance: number): { bend: Quat; fromRest: Quat } {
-  const fore = rotate(roll, chain.fore);
-  const bend = elbowRotation(elbowFlexion(chain.upper, fore, distance));
-  const b = add(chain.upper, rotate(bend, fore));
-  const u1 = unit(b);
-  const u2 = unit(sub(chain.upper, scale(u1, dot(chain.upper, u1))));
-  return { bend, fromRest: conjugate(fromBasis(u1, u2, cross(u1, u2))) };
+function upperArm(out: UpperArm, chain: ArmChain, roll: Readonly<Quat>, distance: number): UpperArm {
+  const upper = chain.upper;
+  const fore = rotateInto(U.fore, roll, chain.fore);
+  const bend = axisAngleInto(out.bend, ELBOW_AXIS, elbowFlexion(upper, fore, distance));
+  // b = upper + bend·fore, u1 its direction, u2 the upper arm's part across it, both unit.
+  const b = rotateInto(U.b, bend, fore);
+  b[0] = upper[0] + b[0];
+  b[1] = upper[1] + b[1];
+  b[2] = upper[2] + b[2];
+  const n1 = length(b) || 1;
+  const u1 = U.u1;
+  u1[0] = b[0] / n1;
+  u1[1] = b[1] / n1;
+  u1[2] = b[2] / n1;
+  const along = dot(upper, u1);
+  const u2 = U.u2;
+  u2[0] = upper[0] - u1[0] * along;
+  u2[1] = upper[1] - u1[1] * along;
+  u2[2] = upper[2] - u1[2] * along;
+  const n2 = length(u2) || 1;
+  u2[0] /= n2;
+  u2[1] /= n2;
+  u2[2] /= n2;
+  const q = fromBasisInto(out.fromRest, u1, u2, crossInto(U.u3, u1, u2));
+  q[0] = -q[0];
+  q[1] = -q[1];
+  q[2] = -q[2];
+  return out;
 }
 
 /** The forearm and wrist BAPs of each side, looked up once (searchSwivels asks per swivel). */
