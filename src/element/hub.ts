@@ -152,6 +152,14 @@ class Hub {
     for (const v of this.views) if (v.visible && v.dirty && v.avatar && v.clip) this.draw(v);
   };
 
+  /** Draws the element's current frame now, outside the loop: a new clip's first frame as it
+   * arrives rather than at the next animation frame (up to 16 ms later). The view is clean after,
+   * so the loop draws it again only when its frame changes. Not while hidden or off screen. */
+  drawNow(view: View): void {
+    if (document.hidden || !view.visible || !this.views.has(view)) return;
+    this.draw(view);
+  }
+
   private draw(view: View): void {
     const stage = this.ensureStage();
     if (!stage || !view.avatar || !view.clip) return;

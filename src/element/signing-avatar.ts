@@ -19,7 +19,7 @@ import { avatarData, type AvatarData } from '../export/avatar-data.ts';
 import { FILE_FORMATS, type FileFormatName } from '../export/formats.ts';
 import { exportName } from '../export/pose.ts';
 import type { Avatar } from '../avatar/binding.ts';
-import { EngineRestarted } from '../engine/client.ts';
+import { animateNotation, EngineRestarted, type MouthingFor } from '../engine/client.ts';
 import { sharedHub, type View } from './hub.ts';
 import { mouthingFor } from '../app/mouthing.ts';
 import { MOUTHING_BY_DEFAULT } from '../interpret/mouthing.ts';
@@ -46,10 +46,11 @@ export interface SigningAvatarErrorDetail {
   diagnostics: Diagnostic[];
 }
 
-/** What a source attribute gave: signs to synthesize, with glosses and letter holds from words. */
+/** What a source attribute gave: the notation to read and animate, with glosses, letter holds and
+ * roles when it came from words (one per chosen entry or letter, in order). */
 interface Source {
-  signs: Sign[];
-  diagnostics: Diagnostic[];
+  text: string;
+  glosses?: (string | undefined)[];
   holds?: (number | undefined)[];
   roles?: ('letter' | undefined)[];
 }
@@ -237,27 +238,29 @@ export class SigningAvatar extends HTMLElement {
       return;
     }
     if (!current() || source === null) return;
-    const errors = source.diagnostics.filter((d) => d.severity === 'error');
-    if (errors.length > 0) this.fail(errors[0]!.code, errors[0]!.message, source.diagnostics);
-    if (source.signs.length === 0) {
-      if (errors.length === 0) this.fail('no-sign', 'There is no sign to make in this notation or text.', source.diagnostics);
-      this.playback.pause();
-      return;
-    }
-    let clip;
+    let animated;
     try {
-      const { holds, roles } = source;
-      // Without the pronouncing dictionary (its fetch failed) English words are left unmouthed, each
-      // with the synthesis's diagnostic; Greek ones are still read by rule.
-      const mouthing = this.mouthing ? await mouthingFor(source.signs, roles, () => hub.pronunciations()).catch(() => ({})) : undefined;
-      if (!current()) return;
-      clip = await hub.engine.run('synthesize', { signs: source.signs, options: { skeleton: avatar.skeleton, ...(holds ? { holds } : {}), ...(roles ? { roles } : {}), ...(mouthing ? { mouthing } : {}) } });
+      const { text, glosses, holds, roles } = source;
+      // Read and synthesized in one Worker request. Without the pronouncing dictionary (its fetch
+      // failed) English words are left unmouthed, each with the synthesis's diagnostic; Greek ones
+      // are still read by rule.
+      const mouthing: MouthingFor = async (signs, r) => (this.mouthing ? mouthingFor(signs, r, () => hub.pronunciations()).catch(() => ({})) : undefined);
+      animated = await animateNotation(hub.engine, { text, ...(glosses ? { glosses } : {}), options: { skeleton: avatar.skeleton, ...(holds ? { holds } : {}), ...(roles ? { roles } : {}) } }, mouthing, current);
     } catch (error) {
-      if (current() && !(error instanceof EngineRestarted)) this.fail('synthesis', `The signs could not be animated: ${errorText(error)}`, source.diagnostics);
+      if (current() && !(error instanceof EngineRestarted)) this.fail('synthesis', `The signs could not be animated: ${errorText(error)}`, []);
       return;
     }
     if (!current() || !this.view) return;
-    this.signs = source.signs;
+    const { signs, diagnostics, clip } = animated;
+    const errors = diagnostics.filter((d) => d.severity === 'error');
+    if (errors.length > 0) this.fail(errors[0]!.code, errors[0]!.message, diagnostics);
+    if (signs.length === 0) {
+      if (errors.length === 0) this.fail('no-sign', 'There is no sign to make in this notation or text.', diagnostics);
+      this.playback.pause();
+      return;
+    }
+    if (!current() || !this.view) return; // an error listener may have changed or removed the element
+    this.signs = signs;
     this.view.clip = clip;
     this.view.dirty = true;
     this.lastSign = -1;
@@ -265,9 +268,12 @@ export class SigningAvatar extends HTMLElement {
     this.playback.load(clip, false);
     const glosses = this.signs.map((s) => s.gloss ?? '').filter(Boolean);
     this.canvas.setAttribute('aria-label', `Signing avatar${glosses.length ? `: ${glosses.join(', ')}` : ''}`);
-    this.dispatchEvent(new CustomEvent('ready', { detail: { duration: this.duration, signs: this.signs.length, diagnostics: [...source.diagnostics, ...clip.diagnostics] } }));
+    this.dispatchEvent(new CustomEvent('ready', { detail: { duration: this.duration, signs: this.signs.length, diagnostics: [...diagnostics, ...clip.diagnostics] } }));
     if (this.autoplay || this.shownOnce) this.play();
     this.shownOnce = true;
+    // The first frame now, not at the next animation frame (the loop draws it again only once the
+    // frame changes). A ready listener may have given the element another clip or taken it away.
+    if (current() && this.view) hub.drawNow(this.view);
   }
 
   /** Loads the avatar the attributes name (once per page per avatar); fires `load` when it changed. */
@@ -293,28 +299,25 @@ export class SigningAvatar extends HTMLElement {
     return avatar;
   }
 
-  /** The signs the attributes ask for, first of fsw, swu, swml-src, text; null when none is set. */
+  /** The notation the attributes ask for, first of fsw, swu, swml-src, text; null when none is set. */
   private async readSource(): Promise<Source | null> {
-    const engine = sharedHub().engine;
     const notation = this.fsw ?? this.swu;
-    if (notation !== null) return engine.run('parse', notation);
+    if (notation !== null) return { text: notation };
     const swml = this.swmlSrc;
     if (swml !== null) {
       const response = await fetch(new URL(swml, document.baseURI));
       if (!response.ok) throw new Error(`${swml}: HTTP ${response.status}`);
       const text = await response.text();
       if (text.length > SWML_MAX_BYTES) throw new Error(`${swml} is larger than ${SWML_MAX_BYTES} bytes`);
-      return engine.run('parse', text);
+      return { text };
     }
     const words = this.text;
     if (words === null) return null;
     const language = this.lang || 'ase';
     const lexicon = await sharedHub().dictionaries();
     const chosen = chosenSigns(lexicon.segment(words, { language }), {}, language);
-    const parsed = await engine.run('parse', chosen.map((c) => c.fsw).join(' '));
-    // One sign per chosen entry or letter, in order, when every one was read: glosses go with them.
-    if (parsed.signs.length === chosen.length) parsed.signs.forEach((s, i) => (s.gloss ??= chosen[i]!.gloss));
-    return { ...parsed, holds: chosen.map((c) => c.holdFrames), roles: chosen.map((c) => c.role) };
+    // The glosses go with the signs when every entry was read as one (the animate handler checks).
+    return { text: chosen.map((c) => c.fsw).join(' '), glosses: chosen.map((c) => c.gloss), holds: chosen.map((c) => c.holdFrames), roles: chosen.map((c) => c.role) };
   }
 
   /** Fires sign-change for each sign entered. A slow device's tick can step over a short span (a

@@ -9,6 +9,8 @@
 // cancelled request; a cooperative exporter could only stop between batches, after a message it
 // cannot read while it runs.
 import type { Op, OpInput, OpOutput, ProgressMessage, Request, Response } from './handlers.ts';
+import type { MouthingOptions } from '../interpret/mouthing.ts';
+import type { Sign } from '../notation/types.ts';
 
 /** The handlers in this thread, loaded only when no Worker serves: the page's first script carries
  * neither synthesis nor the exporters (they are in the Worker's). */
@@ -197,6 +199,34 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
       }
     },
   };
+}
+
+/** The mouthing option for these signs (English pronunciations looked up for their glosses), or
+ * undefined when mouthing is off. Asked with no signs it fetches nothing: {} when on. */
+export type MouthingFor = (signs: readonly Sign[], roles: NonNullable<OpInput<'animate'>['options']>['roles']) => Promise<MouthingOptions | undefined>;
+
+/**
+ * Notation text → its signs and clip in one Worker round trip ('animate'), for a new text. With
+ * mouthing on, the first request mouths what needs no dictionary (Greek words, by rule); when the
+ * glosses read have English words, their pronunciations are fetched and a second request
+ * ('synthesize') mouths them — the one case of two round trips (mouthing turned on for English
+ * glosses), skipped when `current()` turned false meanwhile.
+ * Example: await animateNotation(engine, { text: 'M518x529S14c20481x471S27106503x489' }) → { signs: [1 sign], diagnostics: [], clip }
+ */
+export async function animateNotation(
+  engine: Engine,
+  request: { text: string; glosses?: readonly (string | undefined)[]; options?: Omit<NonNullable<OpInput<'animate'>['options']>, 'mouthing'> },
+  mouthing?: MouthingFor,
+  current: () => boolean = () => true,
+): Promise<OpOutput<'animate'>> {
+  const { text, glosses, options = {} } = request;
+  const roles = options.roles;
+  const byRule = await mouthing?.([], roles);
+  const answer = await engine.run('animate', { text, ...(glosses ? { glosses } : {}), options: { ...options, ...(byRule ? { mouthing: byRule } : {}) } });
+  if (!byRule || !mouthing || !current()) return answer;
+  const full = await mouthing(answer.signs, roles);
+  if (!full?.pronunciations || !current()) return answer;
+  return { ...answer, clip: await engine.run('synthesize', { signs: answer.signs, options: { ...options, mouthing: full } }) };
 }
 
 /** Each answered request as a performance measure `engine <op>` in the caller's timeline, from the

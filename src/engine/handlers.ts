@@ -29,9 +29,12 @@ const warmOptions = (options: SynthesisOptions | undefined) => (options?.skeleto
 export const handlers = {
   parse: (text: string) => parseNotation(text),
   synthesize: ({ signs, options }: { signs: Sign[]; options?: SynthesisOptions }) => synthesize(signs, warmOptions(options)),
-  /** Notation text straight to a clip: one round trip for the editor. */
-  animate: ({ text, options }: { text: string; options?: SynthesisOptions }) => {
+  /** Notation text straight to its signs and their clip: one round trip for a new text (the
+   * element's attributes, the app's notation box and links). `glosses` (the words' choices, FSW has
+   * none) go to the signs in order when there is one per sign read; a gloss the notation carries wins. */
+  animate: ({ text, glosses, options }: { text: string; glosses?: readonly (string | undefined)[]; options?: SynthesisOptions }) => {
     const parsed = parseNotation(text);
+    if (glosses && glosses.length === parsed.signs.length) parsed.signs.forEach((s, i) => (s.gloss ??= glosses[i]));
     return { ...parsed, clip: synthesize(parsed.signs, warmOptions(options)) };
   },
   /** A download of the clip on the avatar (VRML, X3D, BAP, FAP, glTF, BVH): text or bytes; its

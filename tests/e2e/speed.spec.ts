@@ -87,7 +87,7 @@ test('a link’s #fsw= (location.hash set on the page) is signed at once, and th
   expect((await state()).frames).toBeGreaterThan(two.frames);
 });
 
-test('<signing-avatar>: a changed fsw attribute, or the fsw property, makes the new clip with no timer run', async ({ page }) => {
+test('<signing-avatar>: a changed fsw attribute, or the fsw property, makes the new clip in one Worker request and draws it with no timer or animation frame run', async ({ page }) => {
   await stubViteClient(page);
   // The element from its source, on a page of the dev server.
   await page.route('**/speed-element.html', (route) =>
@@ -96,16 +96,32 @@ test('<signing-avatar>: a changed fsw attribute, or the fsw property, makes the 
   await page.addInitScript(() => {
     window.__ready = [];
     document.addEventListener('ready', (e) => window.__ready.push((e as CustomEvent<{ signs: number; duration: number }>).detail), true);
+    // Every request the page posts to the engine's Worker, by op.
+    window.__posted = [];
+    const post = Worker.prototype.postMessage as (this: Worker, message: unknown, ...rest: unknown[]) => void;
+    Worker.prototype.postMessage = function (this: Worker, message: unknown, ...rest: unknown[]) {
+      if (message && typeof (message as { op?: unknown }).op === 'string') window.__posted.push((message as { op: string }).op);
+      return post.call(this, message, ...rest);
+    } as typeof Worker.prototype.postMessage;
   });
   await page.clock.install();
   await page.goto('/speed-element.html');
   await expect.poll(() => page.evaluate(() => window.__ready.length), { timeout: 30_000 }).toBe(1);
   await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 1000);
+  // From here no animation frame runs: a draw can only be the one made as the clip arrives.
+  const drawn = () => page.evaluate(() => (customElements.get('signing-avatar') as unknown as { stats(): { drawn: number } }).stats().drawn);
+  const posted = () => page.evaluate(() => window.__posted.splice(0));
+  await drawn();
+  await posted();
 
   await page.evaluate((text) => document.querySelector('signing-avatar')!.setAttribute('fsw', text), TWO);
   await expect.poll(() => page.evaluate(() => window.__ready.map((r) => r.signs)), { timeout: 10_000 }).toEqual([1, 2]);
+  expect(await posted(), 'the Worker requests for the new attribute').toEqual(['animate']);
+  expect(await drawn(), 'the new clip drawn, with no animation frame run').toBe(1);
   await page.evaluate((text) => (document.querySelector('signing-avatar')!.fsw = text), THREE);
   await expect.poll(() => page.evaluate(() => window.__ready.map((r) => r.signs)), { timeout: 10_000 }).toEqual([1, 2, 3]);
+  expect(await posted(), 'the Worker requests for the new property').toEqual(['animate']);
+  expect(await drawn(), 'the new clip drawn, with no animation frame run').toBe(1);
   // The clip the element holds is the new one, though the clock never ran.
   const durations = await page.evaluate(() => [window.__ready.map((r) => r.duration), document.querySelector('signing-avatar')!.duration] as const);
   expect(durations[1]).toBe(durations[0][2]);
@@ -115,5 +131,6 @@ test('<signing-avatar>: a changed fsw attribute, or the fsw property, makes the 
 declare global {
   interface Window {
     __ready: { signs: number; duration: number }[];
+    __posted: string[];
   }
 }

@@ -1,6 +1,7 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { createEngine, EngineCancelled, EngineDisposed, EngineRestarted } from '../../../src/engine/client.ts';
-import { handle, type Request } from '../../../src/engine/handlers.ts';
+import { animateNotation, createEngine, EngineCancelled, EngineDisposed, EngineRestarted, type MouthingFor } from '../../../src/engine/client.ts';
+import { handle, handlers, type Request } from '../../../src/engine/handlers.ts';
+import { mouthingFor } from '../../../src/app/mouthing.ts';
 import { tinyAvatar, tinyClip } from '../export/tiny.ts';
 
 /** A stand-in Worker: answers through the real handlers unless told to stay silent (a worker
@@ -9,11 +10,13 @@ class FakeWorker {
   onmessage: ((e: MessageEvent) => void) | null = null;
   onerror: ((e: ErrorEvent) => void) | null = null;
   terminated = false;
-  /** Ids of the requests posted to this worker. */
+  /** Ids of the requests posted to this worker, and their ops. */
   received: number[] = [];
+  ops: string[] = [];
   constructor(public behaviour: 'answer' | 'silent') {}
   postMessage(request: Request) {
     this.received.push(request.id);
+    this.ops.push(request.op);
     if (this.terminated || this.behaviour === 'silent') return;
     queueMicrotask(() => {
       // As worker.ts does: progress messages, then the answer.
@@ -155,5 +158,80 @@ describe('engine client: dispose settles every request', () => {
     const queued = engine.run('parse', 'M518x529S14c20481x471');
     engine.dispose();
     await expect(queued).rejects.toBeInstanceOf(EngineDisposed);
+  });
+});
+
+describe('animateNotation: notation to signs and clip in one request', () => {
+  const HELLO = 'M518x529S14c20481x471S27106503x489';
+  const TWO = `${HELLO} M546x519S2ff00482x483S15a20500x462S26500524x448`;
+
+  it('one animate request, answered with the signs, the reading diagnostics and the same clip as parse then synthesize', async () => {
+    const { engine, workers } = engineWith(['answer']);
+    const result = await animateNotation(engine, { text: TWO });
+    expect(workers[0]!.ops).toEqual(['animate']);
+    const parsed = handlers.parse(TWO);
+    expect(result.signs).toEqual(parsed.signs);
+    expect(result.diagnostics).toEqual(parsed.diagnostics);
+    expect([...result.clip.bap]).toEqual([...handlers.synthesize({ signs: parsed.signs }).bap]);
+    // The page's timeline gets the request as a measure; only the latest per op is kept.
+    await animateNotation(engine, { text: HELLO });
+    const measures = performance.getEntriesByName('engine animate', 'measure') as PerformanceMeasure[];
+    expect(measures).toHaveLength(1);
+    expect(measures[0]!.duration).toBeGreaterThanOrEqual(0);
+  });
+
+  /** The pages' mouthing: off, or on with an English dictionary of these words (fetched only when asked). */
+  const mouthingWith = (on: boolean, english: Record<string, string>) => {
+    const fetched: number[] = [];
+    const asked: number[] = [];
+    const mouthing: MouthingFor = async (signs, roles) => {
+      asked.push(signs.length);
+      return on ? mouthingFor(signs, roles, async () => (fetched.push(1), english)) : undefined;
+    };
+    return { mouthing, fetched, asked };
+  };
+
+  it('mouthing off: one request, no viseme track; Greek glosses mouthed by rule in the same one request', async () => {
+    const off = engineWith(['answer']);
+    const m = mouthingWith(false, {});
+    const silent = await animateNotation(off.engine, { text: HELLO, glosses: ['ναι'] }, m.mouthing);
+    expect(off.workers[0]!.ops).toEqual(['animate']);
+    expect(silent.clip.visemes).toBeUndefined();
+    expect(m.asked).toEqual([0]); // asked only whether it is on
+
+    const greek = engineWith(['answer']);
+    const g = mouthingWith(true, {});
+    const spoken = await animateNotation(greek.engine, { text: HELLO, glosses: ['ναι'] }, g.mouthing);
+    expect(greek.workers[0]!.ops).toEqual(['animate']);
+    expect(spoken.signs[0]!.gloss).toBe('ναι');
+    expect(spoken.clip.visemes).toBeDefined();
+    expect(g.fetched).toEqual([]); // no dictionary for Greek
+  });
+
+  it('mouthing English glosses: their pronunciations are fetched after the reading and a second request mouths them (the one case of two)', async () => {
+    const { engine, workers } = engineWith(['answer']);
+    const m = mouthingWith(true, { hello: 'HH AH0 L OW1' });
+    const result = await animateNotation(engine, { text: HELLO, glosses: ['hello'] }, m.mouthing);
+    expect(workers[0]!.ops).toEqual(['animate', 'synthesize']);
+    expect(m.fetched).toEqual([1]);
+    expect(result.clip.visemes).toBeDefined();
+    expect(result.clip.diagnostics.filter((d) => d.code === 'mouthing.unknown-word')).toEqual([]);
+    // A request that went stale meanwhile makes no second one.
+    const stale = engineWith(['answer']);
+    let current = true;
+    const lost = animateNotation(stale.engine, { text: HELLO, glosses: ['hello'] }, async (signs, roles) => {
+      if (signs.length > 0) current = false; // a newer edit came while the words were looked up
+      return m.mouthing(signs, roles);
+    }, () => current);
+    await lost;
+    expect(stale.workers[0]!.ops).toEqual(['animate']);
+  });
+
+  it('dispose rejects a notation request in flight with EngineDisposed', async () => {
+    const { engine } = engineWith(['silent']);
+    const pending = animateNotation(engine, { text: HELLO });
+    await Promise.resolve();
+    engine.dispose();
+    await expect(pending).rejects.toBeInstanceOf(EngineDisposed);
   });
 });

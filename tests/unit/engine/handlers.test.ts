@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { handle, transferables } from '../../../src/engine/handlers.ts';
+import { handle, handlers, transferables } from '../../../src/engine/handlers.ts';
 
 describe('engine handlers', () => {
   it('answers a parse request with the reader result', () => {
@@ -32,5 +32,14 @@ describe('engine synthesis', () => {
     expect(output.signs).toHaveLength(1);
     expect(output.clip.bap.length).toBe(output.clip.frameCount * 186);
     expect(transferables(output)).toContain(output.clip.bap.buffer);
+  });
+
+  it('gives the words\' glosses to the signs read when there is one per sign; a gloss the notation carries wins', () => {
+    const two = 'M518x529S14c20481x471S27106503x489 M546x519S2ff00482x483S15a20500x462S26500524x448';
+    expect(handlers.animate({ text: two, glosses: ['hello', 'think'] }).signs.map((s) => s.gloss)).toEqual(['hello', 'think']);
+    // One gloss short (a chosen entry did not read as one sign): none are given, rather than shifted ones.
+    expect(handlers.animate({ text: two, glosses: ['hello'] }).signs.map((s) => s.gloss)).toEqual([undefined, undefined]);
+    const swml = '<swml dialect="S" version="1.1"><sign lane="M"><gloss>wave</gloss><symbol x="481" y="471">01-05-001-01-03-01</symbol></sign></swml>';
+    expect(handlers.animate({ text: swml, glosses: ['hello'] }).signs[0]!.gloss).toBe('wave');
   });
 });
