@@ -15,7 +15,7 @@ const fist = { ...planOf('M520x540S20300490x480').hands.r!, finger: [1, 0, 0] as
 const changing = { ...flat, then: [fist] };
 const progress = (shape: number, fingers = 0): Progress => ({ t: shape, shape, offset: [0.01, 0.02, 0.03], turn: 0, fingers, along: [0, 0, 0], endOffset: [0, 0, 0] });
 const ids = handshapeBapIds('r');
-const name = new Map(BAPS.map((b) => [b.id, b.name]));
+const name = new Map<number, string>(BAPS.map((b) => [b.id, b.name]));
 const row = (hand: typeof flat, p: Progress) => {
   const bap = new Int32Array(2 * BAP_COUNT).fill(-7);
   writeFingers(skeleton, hand, p, bap, BAP_COUNT, 'r');

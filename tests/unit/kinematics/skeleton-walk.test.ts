@@ -21,10 +21,10 @@ describe('upTheChain', () => {
   it("by name: nearest first, and '' or null ends the walk", () => {
     const parent: Record<string, string | null> = { c: 'b', b: 'a', a: null, d: '' };
     const seen: string[] = [];
-    expect(upTheChain('c', (n) => parent[n], (n) => (seen.push(n), n === 'a'))).toBe('a');
+    expect(upTheChain<string>('c', (n) => parent[n], (n) => (seen.push(n), n === 'a'))).toBe('a');
     expect(seen).toEqual(['c', 'b', 'a']);
-    expect(upTheChain('d', (n) => parent[n], (n) => n === '')).toBeNull();
-    expect(upTheChain('', (n) => parent[n], () => true)).toBeNull();
+    expect(upTheChain<string>('d', (n) => parent[n], (n) => n === '')).toBeNull();
+    expect(upTheChain<string>('', (n) => parent[n], () => true)).toBeNull();
     expect(chainDepth('c', (n) => parent[n])).toBe(3);
   });
 });
