@@ -24,8 +24,11 @@ const HEAD_PLACES_BELOW = 1.2;
 const PARTS_TRIED = 3;
 /** Cost of taking the next-ranked part instead, metres of miss (4 mm). */
 const PART_RANK_COST = 0.004;
-/** Turns tried (radians about each world axis) when the hand as written cannot reach its contact. */
+/** Turns tried (radians about each world axis) when the hand as written cannot reach its contact,
+ * by size, smallest first (reachTurn stops at the first too large to win). */
 const REACH_TURNS = [0.3, -0.3, 0.6, -0.6, 0.9, -0.9, 1.2, -1.2];
+/** Metres of miss a radian of turn weighs in reachTurn: 1 cm as much as 0.3 rad. */
+const TURN_COST = 0.033;
 
 export interface ContactReport {
   hand: HandSide;
@@ -62,6 +65,8 @@ export function contactAim(frame: HandFrame, contact: ContactPlan, hands: Partia
     let best: { cost: number; part: { part: HandPart; offset: Vec3 }; turn: Quat } | undefined;
     touchingParts(rig, track.plan.side, frame.local, hand, goal, frame.goal.at, contact.from).slice(0, PARTS_TRIED).forEach((part, rank) => {
       if (best && best.cost < MISS_ALLOWED / 2) return;
+      // A part's cost is at least its rank's (its miss is ≥ 0): one that cannot beat the best is not solved.
+      if (best && rank * PART_RANK_COST >= best.cost) return;
       const r = reachTurn(chain, pose, part.offset, centre, hand);
       const cost = r.cost + rank * PART_RANK_COST;
       if (!best || cost < best.cost) best = { cost, part, turn: r.turn };
@@ -197,10 +202,12 @@ export function reachTurn(chain: ArmChain, pose: Pose, effector: Vec3, target: V
   let bestCost = miss([...IDENTITY]);
   if (bestCost < MISS_ALLOWED / 2) return { turn: best, cost: bestCost };
   for (const angle of REACH_TURNS) {
+    // A turn costs at least its own weight (a miss is ≥ 0) and REACH_TURNS grow: once that weight
+    // is no less than the best cost, no turn left can win, and none is solved (full arm searches).
+    if (Math.abs(angle) * TURN_COST >= bestCost) break;
     for (const axis of [[1, 0, 0], [0, 1, 0], [0, 0, 1]] as Vec3[]) {
       const q = axisAngle(axis, angle);
-      // 1 cm of miss weighs as much as 0.3 rad of turn.
-      const cost = miss(q) + Math.abs(angle) * 0.033;
+      const cost = miss(q) + Math.abs(angle) * TURN_COST;
       if (cost < bestCost) {
         bestCost = cost;
         best = q;
