@@ -4,12 +4,18 @@
 // which gzips like a real host — and loads it cold (a fresh browser context per run: empty cache,
 // no service worker) at #text=hello. Prints each row's median and range over --runs=N runs (5).
 // Prints numbers; asserts nothing. Usage: npm run bench:site [-- --runs=5 --dir=FOLDER --port=5196]
-// (--verbose lists each run's requests before the first draw: arrival ms after navigation, KB, path).
+// (--verbose lists each run's requests before the first draw: arrival ms after navigation, KB, path;
+// --first measures only the first view: bytes, the first draw and its phases).
 //
 // What is measured, and how:
 // - first avatar draw: the app's performance.mark('avatar-first-draw') (src/app/first-view.ts);
 //   a build without it falls back to the first WebGL draw call of the page (the stage draws nothing
 //   but the avatar, so both name the same moment; the row says which was used).
+//   Its phases (PHASES): the marks the page sets on the way (src/app/first-view.ts, src/player/stage.ts)
+//   and when three.js first asks for a WebGL context; per phase also the ms spent inside WebGL calls
+//   (the page's thread blocks there while Chromium's GPU process — SwiftShader here — makes the
+//   context, links programs, draws) and inside the meshopt decoder's WebAssembly. The wrappers that
+//   time them are taken off at the first draw.
 // - bytes before it: the gzip bodies the server sent for the requests it received before that moment
 //   (the server's own log, so the service worker's and the Worker's fetches count too).
 // - edit → new clip playing: from the edit (in the page, performance.now()) to the end of the first
@@ -22,7 +28,7 @@
 //   is printed too.
 import { execFileSync } from 'node:child_process';
 import { createServer, type Server } from 'node:http';
-import { existsSync, mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
@@ -31,6 +37,8 @@ import { chromium, type Browser, type Page } from '@playwright/test';
 const args = new Map(process.argv.slice(2).map((a) => a.replace(/^--/, '').split('=') as [string, string]));
 const RUNS = Number(args.get('runs') ?? 5);
 const PORT = Number(args.get('port') ?? 5196);
+/** --first: only the first view (bytes, first draw and its phases), no edits, frames or element. */
+const FIRST_ONLY = args.has('first');
 const ROOT = resolve(import.meta.dirname, '..');
 
 /** One, two and three signs (HELLO; HELLO + a two-hand sign; + a third), two sets so that every
@@ -82,6 +90,48 @@ function serve(dir: string, log: Sent[]): Promise<Server> {
     res.end(body);
   });
   return new Promise((ok) => server.listen(PORT, '127.0.0.1', () => ok(server)));
+}
+
+// ---- CPU time of Chromium's processes -----------------------------------------------------------
+/** A switch Chromium ignores, to find this bench's browser among the machine's processes. */
+const MARKER = `--bench-site-${process.pid}`;
+/** Clock ticks per second of /proc's utime and stime (Linux's USER_HZ). */
+const TICKS = 100;
+/** CPU ms used so far by this bench's Chromium and its child processes, by process type (renderer,
+ * gpu-process, browser, and the rest as other). On a loaded machine the wall clock waits for other
+ * jobs; CPU time does not. Null where /proc cannot be read. */
+function chromiumCpu(): Record<string, number> | null {
+  try {
+    const procs = readdirSync('/proc')
+      .filter((d) => /^\d+$/.test(d))
+      .flatMap((pid) => {
+        try {
+          const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
+          const f = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+          return [{ pid: Number(pid), ppid: Number(f[1]), ms: ((Number(f[11]) + Number(f[12])) / TICKS) * 1000, cmd: readFileSync(`/proc/${pid}/cmdline`, 'utf8') }];
+        } catch {
+          return []; // gone meanwhile
+        }
+      });
+    const ours = new Set(procs.filter((p) => p.cmd.includes(MARKER)).map((p) => p.pid));
+    for (let grew = true; grew; ) {
+      grew = false;
+      for (const p of procs)
+        if (!ours.has(p.pid) && ours.has(p.ppid)) {
+          ours.add(p.pid);
+          grew = true;
+        }
+    }
+    const out: Record<string, number> = { renderer: 0, 'gpu-process': 0, browser: 0, other: 0 };
+    for (const p of procs) {
+      if (!ours.has(p.pid)) continue;
+      const type = /--type=([a-z-]+)/.exec(p.cmd)?.[1] ?? 'browser';
+      out[type in out ? type : 'other']! += p.ms;
+    }
+    return out;
+  } catch {
+    return null;
+  }
 }
 
 // ---- in-page probes (an init script: runs before the page's own) -------------------------------
@@ -136,8 +186,16 @@ function probes() {
   // the calls are unwrapped again, so the per-frame numbers are not the wrappers'.
   const getContext = HTMLCanvasElement.prototype.getContext;
   HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, ...a: unknown[]) {
-    if (/webgl/.test(String(a[0]))) bench.contextAsked ??= performance.now();
-    return (getContext as (...x: unknown[]) => unknown).apply(this, a);
+    if (/webgl/.test(String(a[0])) && bench.contextAsked === null) {
+      bench.contextAsked = performance.now();
+      bench.at['context asked'] = { glMs: bench.glMs, wasmMs: bench.wasmMs };
+    }
+    const start = performance.now();
+    try {
+      return (getContext as (...x: unknown[]) => unknown).apply(this, a);
+    } finally {
+      bench.glMs += performance.now() - start;
+    }
   } as typeof getContext;
   const unwrap: (() => void)[] = [];
   for (const proto of [WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype] as unknown as Record<string, unknown>[])
@@ -183,7 +241,34 @@ function probes() {
 }
 
 // ---- measurements --------------------------------------------------------------------------------
+/** The first view in phases, each ending at a moment the page marks (src/app/first-view.ts,
+ * src/player/stage.ts) or the probes see: [what ends it, the row's words]. */
+const PHASES = [
+  ['html', 'HTML parsed (domInteractive)'],
+  ['first-view:script', "the page's first script runs"],
+  ['context asked', 'three.js and the stage code in (a WebGL context asked for)'],
+  ['stage:webgl', 'WebGL context made (renderer, extensions, canvas size)'],
+  ['stage:compile', 'avatar loaded: files in, glTF parsed, meshopt decoded, bound'],
+  ['stage:compiled', 'shaders handed to the GPU process to compile'],
+  ['avatar-first-draw', 'first draw (waits for the programs to link, then draws)'],
+] as const;
+interface Phase {
+  /** ms after navigation. */
+  end: number;
+  /** ms since the phase before (from navigation for the first). */
+  ms: number;
+  /** Of those, ms inside WebGL calls and inside the meshopt decoder's WebAssembly. */
+  glMs: number;
+  wasmMs: number;
+}
+
 interface Run {
+  /** By PHASES' first column; a phase the build does not mark is missing. */
+  phases: Record<string, Phase>;
+  /** When the avatar's .glb had arrived (responseEnd, ms after navigation). */
+  glbIn: number | null;
+  /** CPU ms Chromium's processes used from navigation until the draw was seen, by process type. */
+  cpu: Record<string, number> | null;
   drawMs: number;
   signal: string;
   kb: number;
@@ -255,39 +340,70 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
   await page.addInitScript(KEEP_NAMES);
   await page.addInitScript(probes);
   log.length = 0;
+  const cpuBefore = chromiumCpu();
   await page.goto(`${base}/#text=hello`);
   await page.waitForFunction(() => performance.getEntriesByName('avatar-first-draw').length > 0 || window.__bench.firstGlDraw !== null, null, { timeout: 60_000 });
+  const cpuAfter = chromiumCpu();
+  const cpu = cpuBefore && cpuAfter ? Object.fromEntries(Object.entries(cpuAfter).map(([k, v]) => [k, v - (cpuBefore[k] ?? 0)])) : null;
   const drawn = await page.evaluate(() => {
     const mark = performance.getEntriesByName('avatar-first-draw')[0];
     return { ms: mark ? mark.startTime : window.__bench.firstGlDraw!, signal: mark ? 'mark' : 'first GL draw', origin: performance.timeOrigin };
   });
   const at = drawn.origin + drawn.ms;
   const before = log.filter((s) => s.at <= at);
+  const seen = await page.evaluate(() => {
+    const mark = (name: string) => performance.getEntriesByName(name, 'mark')[0]?.startTime ?? null;
+    const b = window.__bench;
+    return {
+      ends: {
+        html: (performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming).domInteractive,
+        'context asked': b.contextAsked,
+        ...Object.fromEntries(['first-view:script', 'stage:webgl', 'stage:compile', 'stage:compiled', 'avatar-first-draw'].map((n) => [n, mark(n)])),
+      } as Record<string, number | null>,
+      at: b.at,
+      glbIn: (performance.getEntriesByType('resource') as PerformanceResourceTiming[]).find((r) => /\/avatars\/[^/]+\.glb$/.test(r.name))?.responseEnd ?? null,
+    };
+  });
+  const phases: Record<string, Phase> = {};
+  let last = { end: 0, glMs: 0, wasmMs: 0 };
+  for (const [key] of PHASES) {
+    const end = seen.ends[key];
+    if (end === null || end === undefined) continue;
+    const sums = seen.at[key] ?? { glMs: last.glMs, wasmMs: last.wasmMs };
+    phases[key] = { end, ms: end - last.end, glMs: sums.glMs - last.glMs, wasmMs: sums.wasmMs - last.wasmMs };
+    last = { end, ...sums };
+  }
   const kb = (list: Sent[]) => list.reduce((n, s) => n + s.bytes, 0) / 1024;
   if (args.has('verbose')) for (const s of before) console.log(`    ${(s.at - drawn.origin).toFixed(0).padStart(6)} ms ${(s.bytes / 1024).toFixed(1).padStart(8)} KB ${s.url}`);
-  // The words' clip first: the edits replace it.
-  await page.waitForFunction(() => document.body.dataset.clip !== undefined, null, { timeout: 60_000 });
-  await page.waitForTimeout(500);
   const edits: Record<string, number | null> = {};
-  for (let n = 0; n < 3; n++) {
-    for (const [kind, set] of [['ui', 0], ['url', 1]] as const) {
-      edits[`${kind} ${n + 1}`] = await timeChange(page, kind, TEXTS[set]![n]!);
-      await page.waitForTimeout(300);
+  let frames: { all: number[]; app: number[] | null } = { all: [], app: null };
+  if (!FIRST_ONLY) {
+    // The words' clip first: the edits replace it.
+    await page.waitForFunction(() => document.body.dataset.clip !== undefined, null, { timeout: 60_000 });
+    await page.waitForTimeout(500);
+    for (let n = 0; n < 3; n++) {
+      for (const [kind, set] of [['ui', 0], ['url', 1]] as const) {
+        edits[`${kind} ${n + 1}`] = await timeChange(page, kind, TEXTS[set]![n]!);
+        await page.waitForTimeout(300);
+      }
     }
+    // Frames while signing three signs (about 4 s of clip; the first 2.5 s are timed).
+    await timeChange(page, 'ui', TEXTS[1]![2]!);
+    await page.evaluate(() => {
+      window.__bench.frames = [];
+      (window as { __app?: { stats: { frames?: { reset(): void } } } }).__app?.stats.frames?.reset();
+    });
+    await page.waitForTimeout(2500);
+    frames = await page.evaluate(() => {
+      const split = (window as { __app?: { stats: { frames?: { outsideRender(): number[] } } } }).__app?.stats.frames;
+      return { all: window.__bench.frames, app: split ? split.outsideRender() : null };
+    });
   }
-  // Frames while signing three signs (about 4 s of clip; the first 2.5 s are timed).
-  await timeChange(page, 'ui', TEXTS[1]![2]!);
-  await page.evaluate(() => {
-    window.__bench.frames = [];
-    (window as { __app?: { stats: { frames?: { reset(): void } } } }).__app?.stats.frames?.reset();
-  });
-  await page.waitForTimeout(2500);
-  const frames = await page.evaluate(() => {
-    const split = (window as { __app?: { stats: { frames?: { outsideRender(): number[] } } } }).__app?.stats.frames;
-    return { all: window.__bench.frames, app: split ? split.outsideRender() : null };
-  });
   await context.close();
   return {
+    phases,
+    glbIn: seen.glbIn,
+    cpu,
     drawMs: drawn.ms,
     signal: drawn.signal,
     kb: kb(before),
@@ -337,7 +453,7 @@ async function main() {
   const server = await serve(dir, log);
   const browser = await chromium.launch({
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+    args: [MARKER, '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
   });
   const base = `http://127.0.0.1:${PORT}`;
   const runs: Run[] = [];
@@ -345,7 +461,7 @@ async function main() {
   try {
     for (let i = 0; i < RUNS; i++) {
       runs.push(await runApp(browser, base, log));
-      if (existsSync(page)) element.push(await runElement(browser, base));
+      if (existsSync(page) && !FIRST_ONLY) element.push(await runElement(browser, base));
     }
   } finally {
     await browser.close();
@@ -358,6 +474,19 @@ async function main() {
   console.log(`    of which SignWriting fonts            ${fmt(col('fontsKb'), 0, ' KB')}`);
   console.log(`    of which the avatar (.glb, .bin)      ${fmt(col('avatarKb'), 0, ' KB')}`);
   console.log(`  navigation → first avatar draw           ${fmt(col('drawMs'), 0, ' ms')} (signal: ${[...new Set(runs.map((r) => r.signal))].join(', ')})`);
+  console.log(`    by phase: ends at (ms after navigation) · takes (ms) · of which in WebGL calls, i.e. mostly waiting for the GPU process (ms)`);
+  for (const [key, words] of PHASES) {
+    const of = (k: keyof Phase) => runs.map((r) => r.phases[key]?.[k] ?? null);
+    if (of('end').every((v) => v === null)) continue;
+    const wasm = key === 'stage:compile' ? ` · meshopt WebAssembly ${fmt(of('wasmMs'), 0)}` : '';
+    console.log(`    ${words.padEnd(62)} ${fmt(of('end'), 0).padEnd(16)} · ${fmt(of('ms'), 0).padEnd(16)} · GL ${fmt(of('glMs'), 0)}${wasm}`);
+  }
+  console.log(`    (the avatar's .glb had arrived at ${fmt(col('glbIn'), 0, ' ms')})`);
+  if (runs.every((r) => r.cpu)) {
+    const cpu = (k: string) => fmt(runs.map((r) => (k === 'total' ? Object.values(r.cpu!).reduce((a, b) => a + b, 0) : r.cpu![k]!)), 0);
+    console.log(`    CPU ms of Chromium's processes until the draw was seen (10 ms ticks; the same on a loaded machine): renderer ${cpu('renderer')} · GPU process ${cpu('gpu-process')} · browser ${cpu('browser')} · other ${cpu('other')} · total ${cpu('total')}`);
+  }
+  if (FIRST_ONLY) return;
   for (const kind of ['ui', 'url'])
     console.log(`  edit → new clip drawn, ${kind === 'ui' ? 'UI (typing, debounced)' : 'URL #fsw= (no debounce)'}  ${[1, 2, 3].map((n) => `${n} sign${n > 1 ? 's' : ''} ${fmt(runs.map((r) => r.edits[`${kind} ${n}`] ?? null), 0, ' ms')}`).join(' / ')}`);
   if (element.length) console.log(`  edit → new clip drawn, element fsw attribute  ${[0, 1, 2].map((n) => `${n + 1} sign${n ? 's' : ''} ${fmt(element.map((e) => e[n] ?? null), 0, ' ms')}`).join(' / ')}`);

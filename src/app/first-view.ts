@@ -4,7 +4,10 @@
 // compete with the avatar's download, decoding and shader compiling.
 // performance.mark('avatar-first-draw') is set once, right after the first renderer.render with the
 // avatar in the scene (bench/site.ts and tests/e2e/speed.spec.ts read it); body[data-avatar-drawn]
-// says the same to a test.
+// says the same to a test. bench/site.ts also reads 'first-view:script' (this module is evaluated
+// with the page's first script) and the stage's own marks (src/player/stage.ts) to say where the
+// time before the draw goes.
+performance.mark('first-view:script');
 
 let open: () => void = () => undefined;
 /** Resolves when the avatar has been drawn, or once it is known that none will be. */

@@ -68,6 +68,8 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
   } catch (error) {
     throw new NoWebGLError(error instanceof Error ? error.message : String(error));
   }
+  // bench/site.ts reads this and the compile marks below: where the time before the first draw goes.
+  performance.mark('stage:webgl');
   // three.js keeps the scene through a context loss and uploads it again after the restore;
   // preventDefault tells the browser a restore is wanted. Until then nothing can be drawn.
   let contextLost = false;
@@ -179,9 +181,11 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
     },
     compile(next) {
       if (contextLost) return Promise.resolve();
+      performance.mark('stage:compile');
+      const compiled = () => void performance.mark('stage:compiled');
       // Without the extension compileAsync only polls the programs on timers: compile in order now.
-      if (!renderer.extensions.has('KHR_parallel_shader_compile')) return Promise.resolve(void renderer.compile(next.scene, camera, scene));
-      return renderer.compileAsync(next.scene, camera, scene).then(() => undefined);
+      if (!renderer.extensions.has('KHR_parallel_shader_compile')) return Promise.resolve(renderer.compile(next.scene, camera, scene)).then(compiled);
+      return renderer.compileAsync(next.scene, camera, scene).then(compiled);
     },
     hitsAvatar(clientX, clientY) {
       if (!avatar) return false;
