@@ -1,0 +1,247 @@
+// The page's text → read → synthesize requests without the page: a fake engine that answers when the
+// test says, fake timers for the typing pauses. Stale results are dropped, typing waits for a pause
+// and a link does not, the words' glosses and letter holds reach only their own text, and a Worker
+// that died reads the text again once.
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { EngineRestarted, type Engine } from '../../../src/engine/client.ts';
+import type { Sign } from '../../../src/notation/types.ts';
+import type { FbaClip } from '../../../src/mpeg4/clip.ts';
+import { clipStatus, createSession, NOTATION_PAUSE_MS, WORDS_PAUSE_MS, type SessionPage } from '../../../src/app/session.ts';
+import { writtenWords } from '../../../src/app/written-words.ts';
+
+interface Call {
+  op: string;
+  input: any;
+  answer(value: unknown): void;
+  fail(error: Error): void;
+}
+
+/** An engine whose every request waits until the test answers it. */
+function fakeEngine() {
+  const calls: Call[] = [];
+  let onRestart: (message: string) => void = () => undefined;
+  let starts = 0;
+  const engine = {
+    run: (op: string, input: unknown) =>
+      new Promise((resolve, reject) => calls.push({ op, input, answer: resolve, fail: reject })),
+  } as unknown as Engine;
+  const start = (restart: (message: string) => void) => {
+    starts++;
+    onRestart = restart;
+    return engine;
+  };
+  return { calls, start, restart: (m: string) => onRestart(m), starts: () => starts, of: (op: string) => calls.filter((c) => c.op === op) };
+}
+
+/** One sign for each space-separated word of the text, as the parse op gives. */
+const parsed = (text: string) => ({ signs: text.split(' ').filter(Boolean).map((): Sign => ({ lane: 'M', max: [500, 500], symbols: [] })), diagnostics: [] });
+const clip = (frameCount: number) => ({ frameCount, frameRate: 25, diagnostics: [] }) as unknown as FbaClip;
+
+function fakePage(log: string[]): SessionPage {
+  return {
+    words: { value: '' },
+    notation: { value: '' },
+    keep: (source) => log.push(`keep ${source}`),
+    readWords: (fromUser) => log.push(`words ${fromUser}`),
+    avatar: async () => null,
+    mouthing: async () => undefined,
+    reading: (request) => log.push(`reading ${request}`),
+    showReading: async (p, request) => log.push(`shown ${request}: ${p.signs.map((s) => s.gloss ?? '-').join(' ')}`),
+    showClip: (c, signs, _ms, request) => log.push(`clip ${request}: ${c.frameCount} frames, ${signs.length} signs`),
+    status: (text) => log.push(`status ${text}`),
+    playerStatus: (text) => log.push(`player ${text}`),
+  };
+}
+
+/** Lets the promises waiting on answers run. */
+const settle = async () => {
+  for (let i = 0; i < 20; i++) await Promise.resolve();
+};
+
+let log: string[];
+let engine: ReturnType<typeof fakeEngine>;
+let page: SessionPage;
+beforeEach(() => {
+  vi.useFakeTimers();
+  log = [];
+  engine = fakeEngine();
+  page = fakePage(log);
+});
+afterEach(() => vi.useRealTimers());
+
+describe('typing waits for a pause; a link does not', () => {
+  it('reads the notation once, NOTATION_PAUSE_MS after the last key, with the last text', async () => {
+    const session = createSession(page, engine.start, 'words');
+    for (const text of ['M5', 'M51', 'M518']) {
+      page.notation.value = text;
+      session.notationTyped();
+      vi.advanceTimersByTime(NOTATION_PAUSE_MS - 1);
+    }
+    expect(engine.of('parse')).toHaveLength(0);
+    expect(session.source).toBe('notation');
+    vi.advanceTimersByTime(1);
+    expect(engine.of('parse').map((c) => c.input)).toEqual(['M518']);
+    expect(log.filter((l) => l.startsWith('keep'))).toEqual(['keep notation', 'keep notation', 'keep notation']);
+  });
+
+  it('looks the words up once, WORDS_PAUSE_MS after the last key', () => {
+    const session = createSession(page, engine.start, 'notation');
+    session.wordsTyped();
+    vi.advanceTimersByTime(WORDS_PAUSE_MS - 10);
+    session.wordsTyped();
+    vi.advanceTimersByTime(WORDS_PAUSE_MS - 1);
+    expect(log).not.toContain('words true');
+    vi.advanceTimersByTime(1);
+    expect(log.filter((l) => l.startsWith('words'))).toEqual(['words true']);
+    expect(session.source).toBe('words');
+  });
+
+  it('a #fsw= link is read at once and the typing still pending is dropped', () => {
+    const session = createSession(page, engine.start, 'words');
+    page.notation.value = 'M1';
+    session.notationTyped();
+    session.wordsTyped();
+    session.followed({ source: 'notation', text: 'M518x529' });
+    expect(page.notation.value).toBe('M518x529');
+    expect(engine.of('parse').map((c) => c.input)).toEqual(['M518x529']);
+    vi.advanceTimersByTime(1000);
+    expect(engine.of('parse')).toHaveLength(1);
+    expect(log).not.toContain('words true');
+  });
+
+  it('a #text= link looks its words up at once, once', () => {
+    const session = createSession(page, engine.start, 'notation');
+    session.wordsTyped();
+    session.followed({ source: 'words', text: 'hello' });
+    expect(page.words.value).toBe('hello');
+    expect(session.source).toBe('words');
+    expect(log.filter((l) => l.startsWith('words'))).toEqual(['words true']);
+    vi.advanceTimersByTime(1000);
+    expect(log.filter((l) => l.startsWith('words'))).toEqual(['words true']);
+  });
+
+  it('an opened file is read at once as notation', () => {
+    const session = createSession(page, engine.start, 'words');
+    session.opened('M518x529 M500x500');
+    expect(session.source).toBe('notation');
+    expect(engine.of('parse').map((c) => c.input)).toEqual(['M518x529 M500x500']);
+  });
+});
+
+describe('stale results are dropped', () => {
+  it('an older reading that answers last shows nothing and is not synthesized', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    page.notation.value = 'A';
+    void session.read();
+    page.notation.value = 'B C';
+    void session.read();
+    const [older, newer] = engine.of('parse');
+    newer!.answer(parsed('B C'));
+    await settle();
+    older!.answer(parsed('A'));
+    await settle();
+    expect(log.filter((l) => l.startsWith('shown'))).toEqual(['shown 2: - -']);
+    expect(engine.of('synthesize').map((c) => c.input.signs.length)).toEqual([2]);
+    engine.of('synthesize')[0]!.answer(clip(40));
+    await settle();
+    expect(log.filter((l) => l.startsWith('clip'))).toEqual(['clip 2: 40 frames, 2 signs']);
+    expect(session.signs).toHaveLength(2);
+  });
+
+  it('a clip that answers after a newer request started is not shown', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    page.notation.value = 'A';
+    void session.read();
+    engine.of('parse')[0]!.answer(parsed('A'));
+    await settle();
+    void session.resynthesize(); // the avatar changed: a newer request
+    await settle();
+    const [first, second] = engine.of('synthesize');
+    second!.answer(clip(30));
+    await settle();
+    first!.answer(clip(99));
+    await settle();
+    expect(log.filter((l) => l.startsWith('clip'))).toEqual(['clip 2: 30 frames, 1 signs']);
+  });
+
+  it('a failed reading is said, unless a newer one started or the Worker restarted', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    void session.read();
+    engine.of('parse')[0]!.fail(new Error('boom'));
+    await settle();
+    expect(log).toContain('status The text could not be read: boom. It is kept; edit it to try again.');
+    log.length = 0;
+    void session.read();
+    void session.read();
+    engine.of('parse')[1]!.fail(new Error('old'));
+    engine.of('parse')[2]!.fail(new EngineRestarted('lost'));
+    await settle();
+    expect(log.filter((l) => l.startsWith('status'))).toEqual([]);
+  });
+});
+
+describe('the words the choices wrote', () => {
+  const written = writtenWords([
+    { fsw: 'M1', gloss: 'hello' },
+    { fsw: 'M2', gloss: 'A', holdFrames: 10, role: 'letter' },
+  ]);
+
+  it('are read at once with their glosses, and synthesized with their holds and roles', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    session.wrote(written);
+    expect(session.source).toBe('words');
+    expect(page.notation.value).toBe('M1 M2');
+    engine.of('parse')[0]!.answer(parsed('M1 M2'));
+    await settle();
+    expect(log).toContain('shown 1: hello A');
+    expect(engine.of('synthesize')[0]!.input.options).toEqual({ holds: [undefined, 10], roles: [undefined, 'letter'] });
+  });
+
+  it('no longer reach the notation once it was edited', async () => {
+    const session = createSession(page, engine.start, 'words');
+    session.wrote(written);
+    page.notation.value = 'M1 M3';
+    session.notationTyped();
+    vi.advanceTimersByTime(NOTATION_PAUSE_MS);
+    engine.of('parse')[1]!.answer(parsed('M1 M3'));
+    await settle();
+    expect(log).toContain('shown 2: - -');
+    expect(engine.of('synthesize')[0]!.input.options).toEqual({});
+  });
+});
+
+describe('the engine', () => {
+  it('starts on the first request, once', () => {
+    const session = createSession(page, engine.start, 'notation');
+    expect(engine.starts()).toBe(0);
+    void session.read();
+    void session.read();
+    session.engine();
+    expect(engine.starts()).toBe(1);
+  });
+
+  it('after a restart reads the text again, but not a second time on the same text', () => {
+    const session = createSession(page, engine.start, 'notation');
+    page.notation.value = 'M1';
+    void session.read();
+    engine.restart('The engine stopped and was started again.');
+    expect(log).toContain('status The engine stopped and was started again. Your text is kept and read again.');
+    expect(engine.of('parse')).toHaveLength(2);
+    engine.restart('The engine stopped and was started again.');
+    expect(log).toContain('status The engine stopped and was started again. It stopped again on this text, which is kept but not read again until it is edited.');
+    expect(engine.of('parse')).toHaveLength(2);
+    page.notation.value = 'M2';
+    engine.restart('Again.');
+    expect(engine.of('parse')).toHaveLength(3);
+  });
+});
+
+describe('clipStatus', () => {
+  it('counts the signs and the seconds, and says when the clip was cut', () => {
+    expect(clipStatus(2, clip(50), 80.4)).toBe('2 signs, 2.0 s (synthesized in 80 ms).');
+    expect(clipStatus(1, clip(25), 12)).toBe('1 sign, 1.0 s (synthesized in 12 ms).');
+    expect(clipStatus(0, clip(1), 3)).toBe('Nothing to sign.');
+    const cut = { frameCount: 25, frameRate: 25, diagnostics: [{ severity: 'warning', code: 'synth.too-long', message: 'kept 600 of 700 signs' }] } as unknown as FbaClip;
+    expect(clipStatus(600, cut, 5)).toBe('600 signs, 1.0 s (synthesized in 5 ms). Too long to sign at once: kept 600 of 700 signs.');
+  });
+});
