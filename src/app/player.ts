@@ -1,0 +1,69 @@
+// The player: the Playback of the clip shown, its controls (transport.ts), and the page's one loop
+// that steps playback and draws. Each frame poses the avatar, lets the Front camera follow the signs
+// (player/framing.ts), and tells the page the frame and the sign in it (`onFrame`: the sign list,
+// the curves' playhead). The loop's position comes from performance.now(), so a test's clock drives
+// it; rAF does not run in a hidden tab, and the stage skips drawing while hidden.
+import type { FbaClip } from '../mpeg4/clip.ts';
+import { Playback } from '../player/playback.ts';
+import { drawNow, type View } from './avatar-view.ts';
+import { avatarDrawn } from './first-view.ts';
+import { FrameStats } from './frame-stats.ts';
+import type { PageStats } from './test-hook.ts';
+import { setupTransport, type TransportElements } from './transport.ts';
+
+export interface Player {
+  playback: Playback;
+  /** Measured by the loop so tests and benches can tell drawing cost from the rest (ms). */
+  stats: PageStats;
+  /** Shows a new clip from its first frame (playing it when `play`); true if that frame was drawn now. */
+  load(clip: FbaClip, play: boolean): boolean;
+}
+
+/** `glossOf(sign)` names the signs on the timeline; `onFrame` runs after each frame is posed. */
+export function setupPlayer(doc: Document, el: TransportElements, view: View, glossOf: (sign: number) => string, onFrame: (frame: number, sign: number, playing: boolean) => void): Player {
+  const stats: PageStats = { longestDraw: 0, frames: new FrameStats() };
+  const playback = new Playback(doc, (frame) => {
+    const { clip } = playback;
+    const { avatar, stage } = view;
+    if (clip && avatar) {
+      avatar.applyFrame(clip, frame);
+      stage?.follow(clip, frame);
+      stage?.invalidate();
+    }
+    const sign = playback.sign;
+    transport.showFrame(frame, clip, sign, sign >= 0 ? glossOf(sign) : '');
+    onFrame(frame, sign, playback.playing);
+  });
+  const transport = setupTransport(doc, el, playback);
+
+  doc.addEventListener('visibilitychange', () => {
+    if (!doc.hidden) view.stage?.invalidate();
+  });
+  function loop() {
+    requestAnimationFrame(loop);
+    if (doc.hidden) return playback.resync();
+    const now = performance.now();
+    playback.tick(now);
+    const posed = performance.now();
+    if (view.stage?.renderIfNeeded()) {
+      const end = performance.now();
+      stats.longestDraw = Math.max(stats.longestDraw, end - now);
+      stats.frames.record(posed - now, end - posed);
+      if (view.avatar) avatarDrawn();
+    }
+  }
+  requestAnimationFrame(loop);
+
+  return {
+    playback,
+    stats,
+    load(clip, play) {
+      view.avatar?.reset();
+      transport.renderTimeline(clip, glossOf);
+      playback.load(clip, play);
+      transport.updatePlayButton();
+      // The new clip's first frame, without waiting for the next animation frame.
+      return drawNow(view);
+    },
+  };
+}
