@@ -1,16 +1,21 @@
 // The 3D view: the stage (three.js, loaded on first use) on the canvas, its camera buttons and
-// click-to-replay, and the avatar shown on it, switched by name. Both live in the page's one state
-// object (`View`, main.ts); without WebGL the stage stays null and the rest of the page works.
+// click-to-replay, and the avatar shown on it, switched by name (the avatar picker, remembered).
+// Both live in one `View` object the page's parts share; without WebGL the stage stays null and the
+// rest of the page works.
 import type { Avatar } from '../avatar/binding.ts';
 import type { CameraPreset, Stage } from '../player/stage.ts';
 import { avatarDrawn, firstView } from './first-view.ts';
 import { avatarFile, avatarFiles } from './avatar-files.ts';
 
-/** The part of the page's state this module sets. */
+/** What the page shows in 3D. */
 export interface View {
   stage: Stage | null;
   avatar: Avatar | null;
+  /** The avatar being loaded, or shown once loaded; null when there is none. */
+  ready: Promise<Avatar | null>;
 }
+
+export const emptyView = (): View => ({ stage: null, avatar: null, ready: Promise.resolve(null) });
 
 /** Draws the stage now if anything changed (a new avatar, a new clip's first frame); true if it drew. */
 export function drawNow(view: View): boolean {
@@ -107,4 +112,23 @@ export async function loadAvatarNamed(view: View, name: string, loading: HTMLEle
   } finally {
     loading.hidden = true;
   }
+}
+
+export interface AvatarPicker {
+  /** Loads the picked avatar onto the stage (view.ready). */
+  load(): Promise<Avatar | null>;
+}
+
+/** The avatar picker `select` (its pick kept in `store`); after the viewer picks another avatar and
+ * it has loaded, `changed()` runs (its proportions change the IK: the page synthesizes again). */
+export function avatarPicker(view: View, select: HTMLSelectElement, store: Store, loading: HTMLElement, playerStatus: HTMLElement, changed: () => void): AvatarPicker {
+  select.value = store.get('avatar') ?? 'ada';
+  // The avatar's files first: their download starts before three.js and the stage arrive.
+  avatarFiles(select.value).catch(() => undefined); // a failure is shown when the avatar is loaded
+  const load = () => (view.ready = loadAvatarNamed(view, select.value, loading, playerStatus));
+  select.addEventListener('change', () => {
+    store.set('avatar', select.value);
+    void load().then(changed);
+  });
+  return { load };
 }
