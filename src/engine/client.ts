@@ -203,7 +203,7 @@ export function createEngine(makeWorker: () => Worker = defaultWorker, options: 
 
 /** The mouthing option for these signs (English pronunciations looked up for their glosses), or
  * undefined when mouthing is off. Asked with no signs it fetches nothing: {} when on. */
-export type MouthingFor = (signs: readonly Sign[], roles: NonNullable<OpInput<'animate'>['options']>['roles']) => Promise<MouthingOptions | undefined>;
+export type MouthingFor = (signs: readonly Sign[], roles: readonly ('letter' | undefined)[] | undefined) => Promise<MouthingOptions | undefined>;
 
 /**
  * Notation text → its signs and clip in one Worker round trip ('animate'), for a new text. With
@@ -215,7 +215,7 @@ export type MouthingFor = (signs: readonly Sign[], roles: NonNullable<OpInput<'a
  */
 export async function animateNotation(
   engine: Engine,
-  request: { text: string; glosses?: readonly (string | undefined)[]; options?: Omit<NonNullable<OpInput<'animate'>['options']>, 'mouthing'> },
+  request: { text: string; glosses?: readonly (string | undefined)[]; options?: Omit<NonNullable<OpInput<'animate'>['options']>, 'mouthing' | 'roles'> & { roles?: readonly ('letter' | undefined)[] } },
   mouthing?: MouthingFor,
   current: () => boolean = () => true,
 ): Promise<OpOutput<'animate'>> {
