@@ -64,14 +64,21 @@ export function armChain(skeleton: Skeleton, side: HandSide): ArmChain {
 
 /** World rotation of a hand whose fingers point along `finger` with the palm facing `palm`. */
 export function handRotation(chain: ArmChain, finger: Readonly<Vec3>, palm: Readonly<Vec3>): Quat {
-  const frame = (f: Readonly<Vec3>, n: Readonly<Vec3>) => {
-    const a = unit(f);
-    let b = sub(n, scale(a, dot(n, a)));
-    if (Math.hypot(...b) < 1e-6) b = Math.abs(a[1]) < 0.9 ? cross(a, [0, 1, 0]) : cross(a, [1, 0, 0]);
-    b = unit(b);
-    return fromBasis(a, b, cross(a, b));
-  };
-  return mul(frame(finger, palm), conjugate(frame(chain.restFinger, chain.restPalm)));
+  let rest = restHands.get(chain);
+  if (!rest) restHands.set(chain, (rest = conjugate(handFrame(chain.restFinger, chain.restPalm))));
+  return mul(handFrame(finger, palm), rest);
+}
+
+/** The rest hand frame's inverse of each chain (handRotation runs for each hand on every frame). */
+const restHands = new WeakMap<ArmChain, Quat>();
+
+/** The rotation whose X is along f and Y along n's part across f. */
+function handFrame(f: Readonly<Vec3>, n: Readonly<Vec3>): Quat {
+  const a = unit(f);
+  let b = sub(n, scale(a, dot(n, a)));
+  if (length(b) < 1e-6) b = Math.abs(a[1]) < 0.9 ? cross(a, [0, 1, 0]) : cross(a, [1, 0, 0]);
+  b = unit(b);
+  return fromBasis(a, b, cross(a, b));
 }
 
 export interface ArmSolution {

@@ -155,7 +155,7 @@ function calibrate(skeleton: Skeleton, side: HandSide): Int32Array {
   return offsets;
 }
 
-const caches = new WeakMap<Skeleton, { offsets: Record<HandSide, Int32Array>; shapes: Map<string, Int32Array> }>();
+const caches = new WeakMap<Skeleton, { offsets: Record<HandSide, Int32Array>; shapes: Map<number, Int32Array> }>();
 
 function cacheOf(skeleton: Skeleton) {
   let cache = caches.get(skeleton);
@@ -168,7 +168,8 @@ export function fittedHandshape(skeleton: Skeleton, base: number, side: HandSide
   const table = handshapeValues(base);
   if (!table) return undefined;
   const cache = cacheOf(skeleton);
-  const key = `${base}:${side}`;
+  // By number, not a string made on each call (writeFingers asks twice per hand and frame).
+  const key = side === 'r' ? base : -base;
   let fitted = cache.shapes.get(key);
   if (!fitted) {
     const offsets = cache.offsets[side];

@@ -60,13 +60,19 @@ export function jointRotation(row: ArrayLike<number>, offset: number, baps: Join
  * Axes a joint lacks must be zero in q for an exact answer; they are dropped.
  */
 export function decompose(q: Readonly<Quat>): { x: number; y: number; z: number } {
+  return { x: decomposeX(q), z: decomposeZ(q), y: decomposeY(q) };
+}
+
+// Each angle of decompose alone, from the rotation matrix entries it needs: x from R21 and R11, z
+// from R01, y (decomposeY) from R02 and R00.
+function decomposeX(q: Readonly<Quat>): number {
   const x = q[0], y = q[1], z = q[2], w = q[3];
-  // Rotation matrix entries needed: R01, R11, R21 (and R00, R02 in decomposeY).
-  const r01 = 2 * (x * y - z * w);
-  const r11 = 1 - 2 * (x * x + z * z);
-  const r21 = 2 * (y * z + x * w);
-  const b = Math.asin(Math.max(-1, Math.min(1, -r01)));
-  return { x: Math.atan2(r21, r11), z: b, y: decomposeY(q) };
+  return Math.atan2(2 * (y * z + x * w), 1 - 2 * (x * x + z * z));
+}
+
+function decomposeZ(q: Readonly<Quat>): number {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  return Math.asin(Math.max(-1, Math.min(1, -(2 * (x * y - z * w)))));
 }
 
 /** decompose(q).y alone (the twist about the bone), for the arm solver's many trial poses. */
@@ -77,9 +83,10 @@ export function decomposeY(q: Readonly<Quat>): number {
 
 /** Writes the BAP values of rotation q for one joint into row (MPEG-4 units, rounded). */
 export function writeJointRotation(q: Readonly<Quat>, baps: JointBaps, row: Int32Array, offset: number): void {
-  const angles = decompose(q);
-  for (const axis of BAP_COMPOSITION.order) {
-    const column = baps.column[axis];
-    if (column >= 0) row[offset + column] = Math.round((angles[axis] * baps.sign[axis]) / STEP);
-  }
+  // Only the angles of the axes the joint has (the arms on every frame, every turning joint of a
+  // transition), without decompose's object.
+  const { column, sign } = baps;
+  if (column.y >= 0) row[offset + column.y] = Math.round((decomposeY(q) * sign.y) / STEP);
+  if (column.z >= 0) row[offset + column.z] = Math.round((decomposeZ(q) * sign.z) / STEP);
+  if (column.x >= 0) row[offset + column.x] = Math.round((decomposeX(q) * sign.x) / STEP);
 }
