@@ -6,6 +6,7 @@ import type { Avatar } from '../avatar/binding.ts';
 import type { CameraPreset, Stage } from '../player/stage.ts';
 import { avatarDrawn, firstView } from './first-view.ts';
 import { avatarFile, avatarFiles } from './avatar-files.ts';
+import type { Store } from './link.ts';
 
 /** What the page shows in 3D. */
 export interface View {
