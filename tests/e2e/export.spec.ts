@@ -194,9 +194,19 @@ test.describe('Save as in the app', () => {
   }
 
   test('VRML, X3D, BAP, FAP, glTF and BVH: named from the glosses, size shown before saving', async ({ page }) => {
+    // The face morphs (fetched after the first draw) held back until the first export is asked for:
+    // the export waits for them, so the files carry the face.
+    let release!: () => void;
+    const held = new Promise<void>((r) => (release = r));
+    await page.route('**/avatars/ada.morphs.bin', async (route) => {
+      await held;
+      await route.continue();
+    });
     await openApp(page);
     expect(await page.evaluate(() => document.querySelector('#export-progress')!.hasAttribute('hidden'))).toBe(true);
     await page.getByRole('button', { name: 'VRML', exact: true }).click();
+    await expect(page.locator('#export-progress')).toBeVisible(); // the export has started
+    release();
     await expect(page.locator('#export-text')).toHaveText(/is ready/, { timeout: 60_000 });
     await page.locator('#export-progress').locator('..').screenshot({ path: 'test-results/screens/export-save-as.png' });
     const wrl = (await saved(page, 'VRML', 'hello-my.wrl')).toString();
@@ -218,6 +228,9 @@ test.describe('Save as in the app', () => {
     const glb = await saved(page, 'glTF', 'hello-my.glb');
     expect(glb.readUInt32LE(0)).toBe(0x46546c67); // 'glTF'
     expect(glb.readUInt32LE(8)).toBe(glb.length);
+    // The face morphs the app attaches after the first draw (public/avatars/ada.morphs.bin) are in the file.
+    const json = JSON.parse(glb.subarray(20, 20 + glb.readUInt32LE(12)).toString()) as { meshes: { extras?: { targetNames?: string[] } }[] };
+    expect(json.meshes.flatMap((m) => m.extras?.targetNames ?? []), 'morph targets of the exported glTF').toContain('jawOpen');
   });
 
   /** Records every value the export bar shows (the value attribute reflects bar.value). */
