@@ -106,18 +106,27 @@ export class Playback {
     if (this.position >= end) {
       if (this.loop && end > 0) {
         this.position %= end;
-        this.show(Math.floor(this.position));
+        this.advance(Math.floor(this.position));
         return;
       }
       this.position = end;
-      this.show(end);
+      this.advance(end);
       this.playing = false;
       this.emit('ended', this.detail());
       return;
     }
-    this.show(Math.floor(this.position));
+    this.advance(Math.floor(this.position));
   }
 
+  /** A tick's frame: shown only when it is a new one. The display refreshes faster than the clip's
+   * frame rate (60 against 25 frames/s: 3 ticks in 5 hold the frame), and a held frame is the same
+   * pose, so the page need not pose nor draw it again. */
+  private advance(frame: number): void {
+    if (frame !== this.frame) this.show(frame);
+  }
+
+  /** Poses `frame` (onFrame) and tells it: always on a load or seek, which may bring a new clip or a
+   * new avatar to the same frame number. */
   private show(frame: number): void {
     const changed = frame !== this.frame;
     this.frame = frame;
