@@ -6,7 +6,7 @@
 import type { SignSymbol } from '../notation/types.ts';
 import { BODY_RANGE } from '../../tables/body-symbols.ts';
 import { BODY_SYMBOLS, type BodySymbolRow } from './body-variants.ts';
-import { mergeTracks, symbolVariant, type NotAnimated, type Track } from './face.ts';
+import { mergeTracks, symbolTracks, type NotAnimated } from './face.ts';
 
 export interface BodyResult {
   keyframes: { bap: Map<number, number> }[];
@@ -22,14 +22,6 @@ export function isBodyBase(base: number): boolean {
 
 /** BAP key frames of the trunk and limb symbols of one sign; other symbols are ignored. */
 export function bodyKeyframes(symbols: readonly SignSymbol[]): BodyResult {
-  const notAnimated: NotAnimated[] = [];
-  const notes: string[] = [];
-  const tracks: Track[] = [];
-  for (const sym of symbols) {
-    if (!isBodyBase(sym.base)) continue;
-    const frames = symbolVariant(sym, ROWS, 'body', notAnimated, notes);
-    if (!frames) continue;
-    tracks.push({ key: sym.key, fap: [], bap: [...frames] });
-  }
+  const { tracks, notAnimated, notes } = symbolTracks(symbols, isBodyBase, ROWS, 'body', (sym, frames) => ({ key: sym.key, fap: [], bap: [...frames] }));
   return { keyframes: mergeTracks(tracks, notes).map((k) => ({ bap: k.bap })), notAnimated, notes };
 }

@@ -109,14 +109,17 @@ export function mergeTracks(tracks: readonly Track[], notes: string[]): ParamKey
   return merged;
 }
 
+/** Face or body rows by base, each with its fill × rotation variants. */
+type SymbolRows<V> = ReadonlyMap<number, { readonly status: string; readonly reading: string; readonly variants: ReadonlyMap<number, V> }>;
+
 /**
  * The variant a symbol reads in its row (`rows` keyed by base) for its fill and rotation, shared by
  * the face and body readers. A base without a row, a not-animated row, or no variant at all goes to
  * notAnimated; a fill and rotation the row lacks falls back to fill 0 rotation 0, with a note.
  */
-export function symbolVariant<V>(
+function symbolVariant<V>(
   sym: SignSymbol,
-  rows: ReadonlyMap<number, { readonly status: string; readonly reading: string; readonly variants: ReadonlyMap<number, V> }>,
+  rows: SymbolRows<V>,
   table: 'face' | 'body',
   notAnimated: NotAnimated[],
   notes: string[],
@@ -139,22 +142,36 @@ export function symbolVariant<V>(
   return variant;
 }
 
-/** FAP (and head BAP) key frames of the head and face symbols of one sign; other symbols are ignored. */
-export function faceKeyframes(symbols: readonly SignSymbol[]): FaceResult {
+/** The tracks of the symbols of one sign that `isBase` takes, each made by `track` from the variant
+ * its row (symbolVariant) gives it; shared by the face and body readers. */
+export function symbolTracks<V>(
+  symbols: readonly SignSymbol[],
+  isBase: (base: number) => boolean,
+  rows: SymbolRows<V>,
+  table: 'face' | 'body',
+  track: (sym: SignSymbol, variant: V) => Track,
+): { tracks: Track[]; notAnimated: NotAnimated[]; notes: string[] } {
   const notAnimated: NotAnimated[] = [];
   const notes: string[] = [];
   const tracks: Track[] = [];
   for (const sym of symbols) {
-    if (!isFaceBase(sym.base)) continue;
-    const variant = symbolVariant(sym, ROWS, 'face', notAnimated, notes);
-    if (!variant) continue;
+    if (!isBase(sym.base)) continue;
+    const variant = symbolVariant(sym, rows, table, notAnimated, notes);
+    if (variant) tracks.push(track(sym, variant));
+  }
+  return { tracks, notAnimated, notes };
+}
+
+/** FAP (and head BAP) key frames of the head and face symbols of one sign; other symbols are ignored. */
+export function faceKeyframes(symbols: readonly SignSymbol[]): FaceResult {
+  const { tracks, notAnimated, notes } = symbolTracks(symbols, isFaceBase, ROWS, 'face', (sym, variant) => {
     let fap = variant.frames.map((f) => f.fap);
     if (variant.side === 'position') {
       const side = sideFromPosition(sym, symbols);
       fap = fap.map((f) => keepSide(f, side));
     }
     const bap = variant.frames.flatMap((f) => (f.bap ? [f.bap] : []));
-    tracks.push({ key: sym.key, fap: fap.some((f) => Object.keys(f).length > 0) ? fap : [], bap });
-  }
+    return { key: sym.key, fap: fap.some((f) => Object.keys(f).length > 0) ? fap : [], bap };
+  });
   return { keyframes: mergeTracks(tracks, notes), notAnimated, notes };
 }
