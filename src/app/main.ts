@@ -24,9 +24,8 @@ import { setupAnimationSaving } from './animation-saving.ts';
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 /** What tests wait for: body[data-reading], [data-parsed], [data-clip], [data-clip-drawn] (request numbers). */
 const marks = document.body.dataset;
-const status = $<HTMLParagraphElement>('status');
 const playerStatus = $<HTMLParagraphElement>('player-status');
-const say = (text: string) => void (status.textContent = text);
+const say = (text: string) => void ($('status').textContent = text);
 const canvas = $<HTMLCanvasElement>('view');
 const letterHold = $<HTMLInputElement>('letter-hold');
 const language = $<HTMLSelectElement>('language');
@@ -91,24 +90,17 @@ const mouthing = setupMouthing(letterHold.parentElement ?? letterHold, store, ()
 
 // Only typing waits (session.ts): a link followed on this page, or a script setting location.hash,
 // is signed at once.
-window.addEventListener('hashchange', () => {
-  const link = readLink(location.hash);
-  if (link) session.followed(link);
-});
+window.addEventListener('hashchange', () => session.followed(readLink(location.hash)));
 boxes.words.addEventListener('input', () => session.wordsTyped());
 boxes.notation.addEventListener('input', () => session.notationTyped());
-$<HTMLInputElement>('open-file').addEventListener('change', async (event) => {
-  const file = (event.target as HTMLInputElement).files?.[0];
-  if (file) session.opened(await file.text());
-});
+$<HTMLInputElement>('open-file').addEventListener('change', (event) => void (event.target as HTMLInputElement).files?.[0]?.text().then((text) => session.opened(text)));
 language.addEventListener('change', () => {
   store.set('language', language.value);
   mouthing.show();
   void terms.update(true);
 });
 setupSignSaving(document, () => session.signs, say);
-const exportUi = { panel: $('export-progress'), bar: $<HTMLProgressElement>('export-bar'), text: $('export-text'), save: $<HTMLButtonElement>('export-save'), cancel: $<HTMLButtonElement>('export-cancel') };
-setupAnimationSaving(document, exportUi, { clip: () => playback.clip, glosses: () => session.signs.map((s) => s.gloss), view, canvas, playback, engine: () => session.engine(), say });
+setupAnimationSaving(document, { panel: $('export-progress'), bar: $('export-bar'), text: $('export-text'), save: $('export-save'), cancel: $('export-cancel') }, { clip: () => playback.clip, glosses: () => session.signs.map((s) => s.gloss), view, canvas, playback, engine: () => session.engine(), say });
 const avatars = avatarPicker(view, $('avatar-choice'), store, $('loading'), playerStatus, () => void session.resynthesize());
 installTestHook(playback, player.stats, view, () => session.source);
 

@@ -57,8 +57,9 @@ export interface Session {
   wordsTyped(): void;
   /** The notation box was typed in: read after a pause. */
   notationTyped(): void;
-  /** A link (#text=… or #fsw=…) was followed on the page: taken up at once, pending typing dropped. */
-  followed(link: { source: Source; text: string }): void;
+  /** A link (#text=… or #fsw=…) was followed on the page: taken up at once, pending typing dropped;
+   * null (a hash that is neither) changes nothing. */
+  followed(link: { source: Source; text: string } | null): void;
   /** A notation file was opened: read at once. */
   opened(text: string): void;
   /** The words were edited (kept as the source now), before they are looked up. */
@@ -166,6 +167,7 @@ export function createSession(page: SessionPage, startEngine: (onRestart: (messa
       notationTimer = setTimeout(() => void read(), NOTATION_PAUSE_MS);
     },
     followed(link) {
+      if (!link) return;
       source = link.source;
       if (link.source === 'words') page.words.value = link.text;
       else page.notation.value = link.text;

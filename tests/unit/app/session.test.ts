@@ -109,6 +109,17 @@ describe('typing waits for a pause; a link does not', () => {
     expect(log).not.toContain('words true');
   });
 
+  it('a hash that is no link changes nothing, pending typing included', async () => {
+    const session = createSession(page, engine.start, 'words');
+    page.notation.value = 'M1';
+    session.notationTyped();
+    session.followed(null);
+    expect(session.source).toBe('notation');
+    vi.advanceTimersByTime(NOTATION_PAUSE_MS);
+    await settle();
+    expect(engine.calls.map((c) => c.input.text ?? c.input)).toEqual(['M1']);
+  });
+
   it('a #text= link looks its words up at once, once', () => {
     const session = createSession(page, engine.start, 'notation');
     session.wordsTyped();
