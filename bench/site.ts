@@ -5,7 +5,8 @@
 // no service worker) at #text=hello. Prints each row's median and range over --runs=N runs (5).
 // Prints numbers; asserts nothing. Usage: npm run bench:site [-- --runs=5 --dir=FOLDER --port=5196]
 // (--verbose lists each run's requests before the first draw: arrival ms after navigation, KB, path;
-// --first measures only the first view: bytes, the first draw and its phases).
+// --first measures only the first view: bytes, the first draw and its phases; --floor also loads the
+// floor pages of bench/floor/ — a bare WebGL triangle, three.js's, a three.js skinned mesh — each run).
 //
 // What is measured, and how:
 // - first avatar draw: the app's performance.mark('avatar-first-draw') (src/app/first-view.ts);
@@ -39,6 +40,9 @@ const RUNS = Number(args.get('runs') ?? 5);
 const PORT = Number(args.get('port') ?? 5196);
 /** --first: only the first view (bytes, first draw and its phases), no edits, frames or element. */
 const FIRST_ONLY = args.has('first');
+/** --floor: also the floor pages (bench/floor/floor.ts), each run beside the app's, same cold context. */
+const FLOOR = args.has('floor');
+const FLOOR_KINDS = { webgl: 'WebGL2 context, one flat triangle, no three.js', triangle: "three.js, the stage's renderer settings and lights, one lit triangle", skinned: 'the same, one skinned mesh (4,290 vertices, 70 bones)' } as const;
 const ROOT = resolve(import.meta.dirname, '..');
 
 /** One, two and three signs (HELLO; HELLO + a two-hand sign; + a third), two sets so that every
@@ -57,6 +61,12 @@ function build(): { dir: string; temporary: boolean } {
   execFileSync(vite, ['build', '--outDir', dir, '--emptyOutDir', '--logLevel', 'warn'], { cwd: ROOT, stdio: 'inherit' });
   execFileSync(vite, ['build', '--config', 'vite.element.config.ts', '--outDir', join(dir, 'element'), '--emptyOutDir', '--logLevel', 'warn'], { cwd: ROOT, stdio: 'inherit' });
   return { dir, temporary: true };
+}
+
+/** The floor pages into DIR/floor/ (vite with no config of the app's: a plain static build). */
+async function buildFloor(dir: string): Promise<void> {
+  const { build: viteBuild } = await import('vite');
+  await viteBuild({ root: join(ROOT, 'bench/floor'), configFile: false, base: './', logLevel: 'warn', build: { outDir: join(dir, 'floor'), emptyOutDir: true, target: 'es2022' } });
 }
 
 // ---- static server -------------------------------------------------------------------------------
@@ -418,6 +428,20 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
   };
 }
 
+/** One cold load of a floor page: ms to its first-draw mark, and the CPU ms until then. */
+async function runFloor(browser: Browser, url: string): Promise<{ drawMs: number; cpu: number | null }> {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
+  const before = chromiumCpu();
+  await page.goto(url);
+  await page.waitForFunction(() => performance.getEntriesByName('avatar-first-draw').length > 0, null, { timeout: 60_000 });
+  const after = chromiumCpu();
+  const drawMs = await page.evaluate(() => performance.getEntriesByName('avatar-first-draw')[0]!.startTime);
+  await context.close();
+  const total = (c: Record<string, number>) => Object.values(c).reduce((a, b) => a + b, 0);
+  return { drawMs, cpu: before && after ? total(after) - total(before) : null };
+}
+
 async function runElement(browser: Browser, base: string): Promise<(number | null)[]> {
   const context = await browser.newContext({ viewport: { width: 800, height: 700 } });
   const page = await context.newPage();
@@ -449,6 +473,7 @@ async function main() {
   const page = join(dir, 'element/bench.html');
   if (existsSync(join(dir, 'element/signing-avatar.js')))
     writeFileSync(page, `<!doctype html><meta charset="utf-8"><title>bench</title><script type="module" src="./signing-avatar.js"></script><signing-avatar fsw="${TEXTS[1]![0]}" style="display:block;width:480px;height:360px"></signing-avatar>`);
+  if (FLOOR) await buildFloor(dir);
   const log: Sent[] = [];
   const server = await serve(dir, log);
   const browser = await chromium.launch({
@@ -458,10 +483,12 @@ async function main() {
   const base = `http://127.0.0.1:${PORT}`;
   const runs: Run[] = [];
   const element: (number | null)[][] = [];
+  const floor = Object.fromEntries(Object.keys(FLOOR_KINDS).map((k) => [k, [] as { drawMs: number; cpu: number | null }[]]));
   try {
     for (let i = 0; i < RUNS; i++) {
       runs.push(await runApp(browser, base, log));
       if (existsSync(page) && !FIRST_ONLY) element.push(await runElement(browser, base));
+      if (FLOOR) for (const kind of Object.keys(FLOOR_KINDS)) floor[kind]!.push(await runFloor(browser, `${base}/floor/?kind=${kind}`));
     }
   } finally {
     await browser.close();
@@ -486,6 +513,9 @@ async function main() {
     const cpu = (k: string) => fmt(runs.map((r) => (k === 'total' ? Object.values(r.cpu!).reduce((a, b) => a + b, 0) : r.cpu![k]!)), 0);
     console.log(`    CPU ms of Chromium's processes until the draw was seen (10 ms ticks; the same on a loaded machine): renderer ${cpu('renderer')} · GPU process ${cpu('gpu-process')} · browser ${cpu('browser')} · other ${cpu('other')} · total ${cpu('total')}`);
   }
+  if (FLOOR)
+    for (const [kind, words] of Object.entries(FLOOR_KINDS))
+      console.log(`    floor, ${words.padEnd(70)} ${fmt(floor[kind]!.map((f) => f.drawMs), 0, ' ms')} · CPU ${fmt(floor[kind]!.map((f) => f.cpu), 0, ' ms')}`);
   if (FIRST_ONLY) return;
   for (const kind of ['ui', 'url'])
     console.log(`  edit → new clip drawn, ${kind === 'ui' ? 'UI (typing, debounced)' : 'URL #fsw= (no debounce)'}  ${[1, 2, 3].map((n) => `${n} sign${n > 1 ? 's' : ''} ${fmt(runs.map((r) => r.edits[`${kind} ${n}`] ?? null), 0, ' ms')}`).join(' / ')}`);
