@@ -25,6 +25,8 @@ const OUTSIDE_WEIGHT = 300;
  * horizontal, squared): signers drop the hand and bend the wrist rather than lift the elbow, so a
  * 30° rise costs as much as a turn 7° short of the written one. */
 const ELBOW_RISE_WEIGHT = 60;
+const quat = (): Quat => [0, 0, 0, 1];
+const vec = (): Vec3 => [0, 0, 0];
 const X_AXIS: Vec3 = [1, 0, 0];
 const Y_AXIS: Vec3 = [0, 1, 0];
 const Z_AXIS: Vec3 = [0, 0, 1];
@@ -120,25 +122,44 @@ function elbowFlexion(upper: Readonly<Vec3>, fore: Readonly<Vec3>, distance: num
 export function solveArm(chain: ArmChain, pose: Pose, effector: Readonly<Vec3>, target: Readonly<Vec3>, hand: Readonly<Quat>, previousSwivel?: number): ArmSolution {
   const parent = pose.rotation[chain.parent]!;
   const shoulderAt = pose.position[chain.shoulder]!;
-  let handNow: Quat = [...hand];
+  const M = MISS;
+  let handNow = copyInto(M.asked, hand);
   let best: ArmSolution | undefined;
   for (let pass = 0; pass < 2; pass++) {
-    const goal = wristGoal(chain, parent, shoulderAt, sub(target, rotate(handNow, effector)), handNow, hand);
+    const wristTarget = rotateInto(M.wristTarget, handNow, effector);
+    wristTarget[0] = target[0] - wristTarget[0];
+    wristTarget[1] = target[1] - wristTarget[1];
+    wristTarget[2] = target[2] - wristTarget[2];
+    const goal = wristGoal(chain, parent, shoulderAt, wristTarget, handNow, hand);
     // From one frame to the next the elbow moves on from where it was: search near the last swivel
     // (smooth, and three times cheaper); the first frame of a sign searches the whole natural range.
-    const swivels = previousSwivel === undefined ? SWIVELS : [previousSwivel - STEP, previousSwivel, previousSwivel + STEP];
-    let solution = searchSwivels(goal, swivels, previousSwivel);
+    let swivels: readonly number[] = SWIVELS;
+    if (previousSwivel !== undefined) {
+      M.steps[0] = previousSwivel - STEP;
+      M.steps[1] = previousSwivel;
+      M.steps[2] = previousSwivel + STEP;
+      swivels = M.steps;
+    }
+    const solution = searchSwivels(goal, swivels, previousSwivel, { shoulder: quat(), elbow: quat(), wrist: quat(), miss: 0, strain: 0, swivel: 0, turnMiss: 0 });
     if (previousSwivel === undefined) {
       // The coarse candidates are 15–35° apart: close in on the best one.
       for (const step of REFINE) {
-        const near = searchSwivels(goal, [solution.swivel - step, solution.swivel + step], undefined);
-        if (near.strain < solution.strain) solution = near;
+        M.pair[0] = solution.swivel - step;
+        M.pair[1] = solution.swivel + step;
+        const near = searchSwivels(goal, M.pair, undefined, M.near);
+        if (near.strain < solution.strain) copySolution(solution, near);
       }
     }
-    const armWorld = mul(mul(parent, solution.shoulder), solution.elbow);
-    handNow = mul(armWorld, solution.wrist);
-    const wristAt = add(shoulderAt, rotate(mul(parent, solution.shoulder), add(chain.upper, rotate(solution.elbow, chain.fore))));
-    solution.miss = Math.hypot(...sub(add(wristAt, rotate(handNow, effector)), target));
+    const shoulderWorld = mulInto(M.shoulderWorld, parent, solution.shoulder);
+    handNow = mulInto(M.handNow, mulInto(M.armWorld, shoulderWorld, solution.elbow), solution.wrist);
+    // The wrist (shoulder + shoulderWorld·(upper + elbow·fore)) and the effector on the hand reached.
+    const wristAt = rotateInto(M.wristAt, solution.elbow, chain.fore);
+    wristAt[0] = chain.upper[0] + wristAt[0];
+    wristAt[1] = chain.upper[1] + wristAt[1];
+    wristAt[2] = chain.upper[2] + wristAt[2];
+    rotateInto(wristAt, shoulderWorld, wristAt);
+    const at = rotateInto(M.at, handNow, effector);
+    solution.miss = Math.hypot(shoulderAt[0] + wristAt[0] + at[0] - target[0], shoulderAt[1] + wristAt[1] + at[1] - target[1], shoulderAt[2] + wristAt[2] + at[2] - target[2]);
     solution.turnMiss = angleBetween(handNow, hand);
     if (!best || solution.miss < best.miss) best = solution;
     if (solution.miss < 1e-4) break;
@@ -158,37 +179,95 @@ interface WristGoal {
   pole: Vec3;
   inverseParent: Quat;
   unrolled: UpperArm;
-  hand: Quat;
+  hand: Readonly<Quat>;
   asked: Readonly<Quat>;
 }
 
-function wristGoal(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget: Vec3, hand: Quat, asked: Readonly<Quat>): WristGoal {
-  const toWrist = sub(wristTarget, shoulderAt);
+/** The natural elbow direction of each side, before it is made perpendicular to shoulder → wrist. */
+const OUTWARD: Record<HandSide, Vec3> = { r: [-0.35, -1, -0.15], l: [0.35, -1, -0.15] };
+
+/** The goal of one pass, in GOAL (written over by the next pass). */
+function wristGoal(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget: Vec3, hand: Readonly<Quat>, asked: Readonly<Quat>): WristGoal {
+  const goal = GOAL;
+  const tx = wristTarget[0] - shoulderAt[0], ty = wristTarget[1] - shoulderAt[1], tz = wristTarget[2] - shoulderAt[2];
   const reach = Math.hypot(chain.upper[0], chain.upper[1], chain.upper[2]) + Math.hypot(chain.fore[0], chain.fore[1], chain.fore[2]);
-  const distance = Math.min(Math.max(Math.hypot(...toWrist), reach * 0.3), reach * 0.9995);
-  const v1 = unit(toWrist);
-  const outward: Vec3 = [chain.side === 'l' ? 0.35 : -0.35, -1, -0.15];
-  let pole = sub(outward, scale(v1, dot(outward, v1)));
-  if (Math.hypot(...pole) < 1e-6) pole = [0, 0, -1];
-  pole = unit(pole);
+  const toWrist = Math.hypot(tx, ty, tz);
+  const distance = Math.min(Math.max(toWrist, reach * 0.3), reach * 0.9995);
+  const v1 = goal.v1;
+  const n = toWrist || 1;
+  v1[0] = tx / n;
+  v1[1] = ty / n;
+  v1[2] = tz / n;
+  // The pole: the outward direction less its part along v1, unit.
+  const outward = OUTWARD[chain.side];
+  const along = dot(outward, v1);
+  const pole = goal.pole;
+  pole[0] = outward[0] - v1[0] * along;
+  pole[1] = outward[1] - v1[1] * along;
+  pole[2] = outward[2] - v1[2] * along;
+  if (length(pole) < 1e-6) {
+    pole[0] = 0;
+    pole[1] = 0;
+    pole[2] = -1;
+  }
+  const p = length(pole) || 1;
+  pole[0] /= p;
+  pole[1] /= p;
+  pole[2] /= p;
+  goal.chain = chain;
+  goal.distance = distance;
+  goal.inverseParent[0] = -parent[0];
+  goal.inverseParent[1] = -parent[1];
+  goal.inverseParent[2] = -parent[2];
+  goal.inverseParent[3] = parent[3];
+  goal.hand = hand;
+  goal.asked = asked;
   // The forearm's roll moves the wrist a little (the forearm is not exactly on its twist axis):
   // solve the bend with no roll, find the roll, and solve the bend again with it. The unrolled
   // bend is the same for every swivel.
-  return { chain, distance, v1, pole, inverseParent: conjugate(parent), unrolled: upperArm({ bend: quat(), fromRest: quat() }, chain, IDENTITY, distance), hand, asked };
+  upperArm(goal.unrolled, chain, IDENTITY, distance);
+  return goal;
 }
 
-const quat = (): Quat => [0, 0, 0, 1];
-const vec = (): Vec3 => [0, 0, 0];
 /** Scratch rotations and vectors of searchSwivels' trial poses, written over for each: a sign tries
  * ~1,000 of them, and fresh arrays for every intermediate kept the garbage collector busy. */
 const T = { swivel: quat(), frame: quat(), turn: quat(), arm: quat(), shoulder: quat(), roll: quat(), wrist: quat(), elbow: quat(), hand: quat(), pivot: quat(), flex: quat(), v2: vec(), v3: vec(), up: vec() };
-const copy = (q: Readonly<Quat>): Quat => [q[0], q[1], q[2], q[3]];
+/** solveArm's scratch: the goal of a pass, the swivels tried, the refined candidate, the miss. */
+const GOAL: WristGoal = { chain: undefined as unknown as ArmChain, distance: 0, v1: vec(), pole: vec(), inverseParent: quat(), unrolled: { bend: quat(), fromRest: quat() }, hand: IDENTITY, asked: IDENTITY };
+const MISS = {
+  asked: quat(),
+  handNow: quat(),
+  shoulderWorld: quat(),
+  armWorld: quat(),
+  wristTarget: vec(),
+  wristAt: vec(),
+  at: vec(),
+  steps: [0, 0, 0],
+  pair: [0, 0],
+  near: { shoulder: quat(), elbow: quat(), wrist: quat(), miss: 0, strain: 0, swivel: 0, turnMiss: 0 } as ArmSolution,
+};
+const copyInto = (out: Quat, q: Readonly<Quat>): Quat => {
+  out[0] = q[0];
+  out[1] = q[1];
+  out[2] = q[2];
+  out[3] = q[3];
+  return out;
+};
+function copySolution(out: ArmSolution, from: Readonly<ArmSolution>): void {
+  copyInto(out.shoulder, from.shoulder);
+  copyInto(out.elbow, from.elbow);
+  copyInto(out.wrist, from.wrist);
+  out.miss = from.miss;
+  out.strain = from.strain;
+  out.swivel = from.swivel;
+  out.turnMiss = from.turnMiss;
+}
 
-/** The most relaxed pose among the elbow swivels given that turns the hand as asked. */
-function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: number | undefined): ArmSolution {
+/** The most relaxed pose among the elbow swivels given that turns the hand as asked, into `best`. */
+function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: number | undefined, best: ArmSolution): ArmSolution {
   const { chain, v1, pole, unrolled, hand, asked } = goal;
-  let best: ArmSolution | undefined;
-  for (const swivel of swivels) {
+  for (let k = 0; k < swivels.length; k++) {
+    const swivel = swivels[k]!;
     const v2 = rotateInto(T.v2, axisAngleInto(T.swivel, v1, swivel), pole);
     const frame = fromBasisInto(T.frame, v1, v2, crossInto(T.v3, v1, v2));
     const unrolledTurn = conjugateMulInto(T.turn, mulInto(T.turn, mulInto(T.turn, frame, unrolled.fromRest), unrolled.bend), hand);
@@ -208,9 +287,17 @@ function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: nu
     const up = rotateInto(T.up, armWorld, chain.upper);
     const rise = Math.max(0, up[1] / (length(up) || 1));
     const strain = OUTSIDE_WEIGHT * turnMiss ** 2 + ELBOW_RISE_WEIGHT * rise ** 2 + cost + 0.15 * (swivel / 1.2) ** 2 + (humeral / 1.3) ** 4 + jump;
-    if (!best || strain < best.strain) best = { shoulder: copy(shoulder), elbow: copy(elbow), wrist: copy(T.wrist), miss: 0, strain, swivel, turnMiss };
+    if (k === 0 || strain < best.strain) {
+      copyInto(best.shoulder, shoulder);
+      copyInto(best.elbow, elbow);
+      copyInto(best.wrist, T.wrist);
+      best.miss = 0;
+      best.strain = strain;
+      best.swivel = swivel;
+      best.turnMiss = turnMiss;
+    }
   }
-  return best!;
+  return best;
 }
 
 /** The last rolled upper arm solved (into ROLLED): the forearm's twist is often at a limit for many
