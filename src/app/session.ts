@@ -7,13 +7,13 @@
 // — not a second time if the same text stops it again (a text that kills the Worker would loop).
 // No DOM here: the page's boxes and what it shows come in as SessionPage
 // (tests/unit/app/session.test.ts drives it with a fake engine and fake timers).
-import { EngineRestarted, type Engine } from '../engine/client.ts';
+import { animateNotation, EngineRestarted, type Engine } from '../engine/client.ts';
 import type { OpInput, OpOutput } from '../engine/handlers.ts';
 import type { MouthingOptions } from '../interpret/mouthing.ts';
 import type { FbaClip } from '../mpeg4/clip.ts';
 import type { Sign } from '../notation/types.ts';
 import type { Source } from './link.ts';
-import { addGlosses, NOTHING_WRITTEN, writtenOptions, type WrittenWords } from './written-words.ts';
+import { NOTHING_WRITTEN, writtenGlosses, writtenOptions, type WrittenWords } from './written-words.ts';
 
 /** Milliseconds typing must pause before the words are looked up again. */
 export const WORDS_PAUSE_MS = 200;
@@ -107,26 +107,31 @@ export function createSession(page: SessionPage, startEngine: (onRestart: (messa
     void read();
   }
 
+  /** A new text: read and synthesized in one Worker request (animateNotation; a second only to
+   * mouth English glosses once their pronunciations are fetched), the clip shown first, then the
+   * signs and diagnostics read. */
   async function read() {
     const text = page.notation.value;
     const mine = ++request;
+    const current = () => mine === request;
     page.reading(mine);
-    let parsed: OpOutput<'parse'>;
+    const avatar = await page.avatar();
+    if (!current()) return;
+    const from = performance.now();
+    const words = writtenOptions(text, written);
+    let answer: OpOutput<'animate'>;
     try {
-      parsed = await engine().run('parse', text);
+      const glosses = writtenGlosses(text, written);
+      answer = await animateNotation(engine(), { text, ...(glosses ? { glosses } : {}), options: { ...(avatar ? { skeleton: avatar.skeleton } : {}), ...words } }, (s, r) => page.mouthing(s, r), current);
     } catch (error) {
       // A restart says so itself (restarted) and reads again; any other failure is shown here.
-      if (mine === request && !(error instanceof EngineRestarted)) page.status(`The text could not be read: ${errorText(error)}. It is kept; edit it to try again.`);
+      if (current() && !(error instanceof EngineRestarted)) page.status(`The text could not be read and animated: ${errorText(error)}. It is kept; edit it to try again.`);
       return;
     }
-    if (mine !== request) return; // a newer edit has been read already
-    signs = parsed.signs;
-    addGlosses(signs, text, written);
-    // The avatar starts on the signs at once; the page shows them meanwhile.
-    const synthesized = synthesize(mine);
-    const shown = page.showReading(parsed, mine, () => mine === request);
-    await synthesized;
-    await shown;
+    if (!current()) return; // a newer edit has been read already
+    signs = answer.signs;
+    page.showClip(answer.clip, signs, performance.now() - from, mine);
+    await page.showReading(answer, mine, current);
   }
 
   async function synthesize(mine: number) {

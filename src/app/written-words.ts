@@ -3,7 +3,6 @@
 // of the box gets these only while the box still holds exactly that text: once the user edits the
 // notation, its signs are the user's and carry no word's gloss. Plain data and functions
 // (tests/unit/app/written-words.test.ts).
-import type { Sign } from '../notation/types.ts';
 import type { Choice, ChosenSign } from './words.ts';
 
 export interface WrittenWords {
@@ -24,10 +23,10 @@ export function writtenWords(chosen: readonly ChosenSign[]): WrittenWords {
   return { text: chosen.map((c) => c.fsw).join(' '), glosses: chosen.map((c) => c.gloss), holds: chosen.map((c) => c.holdFrames), roles: chosen.map((c) => c.role) };
 }
 
-/** Gives the signs read from `text` the words' glosses, when `text` is what the words wrote (a
- * gloss the notation itself carries wins). */
-export function addGlosses(signs: Sign[], text: string, written: WrittenWords): void {
-  if (text === written.text) signs.forEach((s, i) => (s.gloss ??= written.glosses[i]));
+/** The words' glosses for the signs read from `text`, when `text` is what the words wrote; the
+ * engine's animate request gives them to the signs (a gloss the notation itself carries wins). */
+export function writtenGlosses(text: string, written: WrittenWords): string[] | undefined {
+  return text === written.text ? written.glosses : undefined;
 }
 
 /** The synthesis options the words add while the box holds their text: letters held as long as the

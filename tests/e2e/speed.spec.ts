@@ -12,6 +12,16 @@ const THREE = `${TWO} M539x518S30007482x483S14c20516x468S20600491x471`;
 
 
 test.use({ viewport: { width: 1280, height: 1000 } });
+
+/** An init script: every request the page posts to the engine's Worker, by op, into window.__posted. */
+function countWorkerRequests() {
+  window.__posted = [];
+  const post = Worker.prototype.postMessage as (this: Worker, message: unknown, ...rest: unknown[]) => void;
+  Worker.prototype.postMessage = function (this: Worker, message: unknown, ...rest: unknown[]) {
+    if (message && typeof (message as { op?: unknown }).op === 'string') window.__posted.push((message as { op: string }).op);
+    return post.call(this, message, ...rest);
+  } as typeof Worker.prototype.postMessage;
+}
 test.beforeAll(async ({ browser }) => warmUpApp(browser));
 
 /** The page's requests and its first-draw mark, in page time (ms from navigation). */
@@ -60,8 +70,9 @@ test('the avatar is drawn first: its file is asked for with the page, fonts, dic
   expect(requests.filter((r) => r.path === '/src/app/export.ts')).toEqual([]);
 });
 
-test('a link’s #fsw= (location.hash set on the page) is signed at once, and the first frame drawn at once; typing waits for its 150 ms', async ({ page }) => {
+test('a link’s #fsw= (location.hash set on the page) is signed at once in one Worker request, and the first frame drawn at once; typing waits for its 150 ms', async ({ page }) => {
   await stubViteClient(page);
+  await page.addInitScript(countWorkerRequests);
   await page.clock.install();
   await page.goto(`/#fsw=${HELLO}`);
   await page.waitForFunction(() => document.body.dataset.clipDrawn !== undefined, null, { timeout: 30_000 });
@@ -72,8 +83,10 @@ test('a link’s #fsw= (location.hash set on the page) is signed at once, and th
   const firstFrames = before.frames;
 
   // A link followed on the page: read, synthesized and its first frame drawn on the paused clock.
+  await page.evaluate(() => window.__posted.splice(0));
   await page.evaluate((text) => (location.hash = `#fsw=${encodeURIComponent(text)}`), TWO);
   await expect.poll(() => state(), { timeout: 10_000 }).toMatchObject({ reading: before.reading + 1, clip: before.reading + 1, drawn: before.reading + 1 });
+  expect(await page.evaluate(() => window.__posted.splice(0)), 'the Worker requests for the link').toEqual(['animate']);
   const two = await state();
   expect(two.frames).toBeGreaterThan(firstFrames);
   await expect(page.locator('#notation')).toHaveValue(TWO);
@@ -96,14 +109,8 @@ test('<signing-avatar>: a changed fsw attribute, or the fsw property, makes the 
   await page.addInitScript(() => {
     window.__ready = [];
     document.addEventListener('ready', (e) => window.__ready.push((e as CustomEvent<{ signs: number; duration: number }>).detail), true);
-    // Every request the page posts to the engine's Worker, by op.
-    window.__posted = [];
-    const post = Worker.prototype.postMessage as (this: Worker, message: unknown, ...rest: unknown[]) => void;
-    Worker.prototype.postMessage = function (this: Worker, message: unknown, ...rest: unknown[]) {
-      if (message && typeof (message as { op?: unknown }).op === 'string') window.__posted.push((message as { op: string }).op);
-      return post.call(this, message, ...rest);
-    } as typeof Worker.prototype.postMessage;
   });
+  await page.addInitScript(countWorkerRequests);
   await page.clock.install();
   await page.goto('/speed-element.html');
   await expect.poll(() => page.evaluate(() => window.__ready.length), { timeout: 30_000 }).toBe(1);

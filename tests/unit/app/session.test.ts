@@ -1,4 +1,4 @@
-// The page's text → read → synthesize requests without the page: a fake engine that answers when the
+// The page's text → animate (read and synthesize in one request) without the page: a fake engine that answers when the
 // test says, fake timers for the typing pauses. Stale results are dropped, typing waits for a pause
 // and a link does not, the words' glosses and letter holds reach only their own text, and a Worker
 // that died reads the text again once.
@@ -36,6 +36,8 @@ function fakeEngine() {
 /** One sign for each space-separated word of the text, as the parse op gives. */
 const parsed = (text: string) => ({ signs: text.split(' ').filter(Boolean).map((): Sign => ({ lane: 'M', max: [500, 500], symbols: [] })), diagnostics: [] });
 const clip = (frameCount: number) => ({ frameCount, frameRate: 25, diagnostics: [] }) as unknown as FbaClip;
+/** What the animate op gives: the reading and its clip. */
+const animated = (text: string, frameCount: number) => ({ ...parsed(text), clip: clip(frameCount) });
 
 function fakePage(log: string[]): SessionPage {
   return {
@@ -77,10 +79,12 @@ describe('typing waits for a pause; a link does not', () => {
       session.notationTyped();
       vi.advanceTimersByTime(NOTATION_PAUSE_MS - 1);
     }
-    expect(engine.of('parse')).toHaveLength(0);
+    await settle();
+    expect(engine.calls).toHaveLength(0);
     expect(session.source).toBe('notation');
     vi.advanceTimersByTime(1);
-    expect(engine.of('parse').map((c) => c.input)).toEqual(['M518']);
+    await settle();
+    expect(engine.calls.map((c) => [c.op, c.input.text])).toEqual([['animate', 'M518']]);
     expect(log.filter((l) => l.startsWith('keep'))).toEqual(['keep notation', 'keep notation', 'keep notation']);
   });
 
@@ -96,16 +100,21 @@ describe('typing waits for a pause; a link does not', () => {
     expect(session.source).toBe('words');
   });
 
-  it('a #fsw= link is read at once and the typing still pending is dropped', () => {
+  it('a #fsw= link is read at once, in one request, and the typing still pending is dropped', async () => {
     const session = createSession(page, engine.start, 'words');
     page.notation.value = 'M1';
     session.notationTyped();
     session.wordsTyped();
     session.followed({ source: 'notation', text: 'M518x529' });
     expect(page.notation.value).toBe('M518x529');
-    expect(engine.of('parse').map((c) => c.input)).toEqual(['M518x529']);
+    await settle(); // no timer runs: only the avatar's promise is awaited
+    expect(engine.calls.map((c) => [c.op, c.input.text])).toEqual([['animate', 'M518x529']]);
+    engine.calls[0]!.answer(animated('M518x529', 20));
+    await settle();
+    expect(log.filter((l) => l.startsWith('clip') || l.startsWith('shown'))).toEqual(['clip 1: 20 frames, 1 signs', 'shown 1: -']);
     vi.advanceTimersByTime(1000);
-    expect(engine.of('parse')).toHaveLength(1);
+    await settle();
+    expect(engine.calls).toHaveLength(1);
     expect(log).not.toContain('words true');
   });
 
@@ -131,61 +140,78 @@ describe('typing waits for a pause; a link does not', () => {
     expect(log.filter((l) => l.startsWith('words'))).toEqual(['words true']);
   });
 
-  it('an opened file is read at once as notation', () => {
+  it('an opened file is read at once as notation', async () => {
     const session = createSession(page, engine.start, 'words');
     session.opened('M518x529 M500x500');
     expect(session.source).toBe('notation');
-    expect(engine.of('parse').map((c) => c.input)).toEqual(['M518x529 M500x500']);
+    await settle();
+    expect(engine.of('animate').map((c) => c.input.text)).toEqual(['M518x529 M500x500']);
   });
 });
 
 describe('stale results are dropped', () => {
-  it('an older reading that answers last shows nothing and is not synthesized', async () => {
+  it('an older text that answers last shows nothing', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    page.notation.value = 'A';
+    void session.read();
+    await settle();
+    page.notation.value = 'B C';
+    void session.read();
+    await settle();
+    const [older, newer] = engine.of('animate');
+    newer!.answer(animated('B C', 40));
+    await settle();
+    older!.answer(animated('A', 99));
+    await settle();
+    expect(log.filter((l) => l.startsWith('shown'))).toEqual(['shown 2: - -']);
+    expect(log.filter((l) => l.startsWith('clip'))).toEqual(['clip 2: 40 frames, 2 signs']);
+    expect(engine.of('synthesize')).toEqual([]);
+    expect(session.signs).toHaveLength(2);
+  });
+
+  it('a text replaced before its request was sent (the avatar still loading) makes none', async () => {
     const session = createSession(page, engine.start, 'notation');
     page.notation.value = 'A';
     void session.read();
     page.notation.value = 'B C';
     void session.read();
-    const [older, newer] = engine.of('parse');
-    newer!.answer(parsed('B C'));
     await settle();
-    older!.answer(parsed('A'));
-    await settle();
-    expect(log.filter((l) => l.startsWith('shown'))).toEqual(['shown 2: - -']);
-    expect(engine.of('synthesize').map((c) => c.input.signs.length)).toEqual([2]);
-    engine.of('synthesize')[0]!.answer(clip(40));
-    await settle();
-    expect(log.filter((l) => l.startsWith('clip'))).toEqual(['clip 2: 40 frames, 2 signs']);
-    expect(session.signs).toHaveLength(2);
+    expect(engine.calls.map((c) => [c.op, c.input.text])).toEqual([['animate', 'B C']]);
   });
 
   it('a clip that answers after a newer request started is not shown', async () => {
     const session = createSession(page, engine.start, 'notation');
     page.notation.value = 'A';
     void session.read();
-    engine.of('parse')[0]!.answer(parsed('A'));
+    await settle();
+    engine.of('animate')[0]!.answer(animated('A', 10));
     await settle();
     void session.resynthesize(); // the avatar changed: a newer request
+    await settle();
+    void session.resynthesize(); // and changed again
     await settle();
     const [first, second] = engine.of('synthesize');
     second!.answer(clip(30));
     await settle();
     first!.answer(clip(99));
     await settle();
-    expect(log.filter((l) => l.startsWith('clip'))).toEqual(['clip 2: 30 frames, 1 signs']);
+    expect(log.filter((l) => l.startsWith('clip'))).toEqual(['clip 1: 10 frames, 1 signs', 'clip 3: 30 frames, 1 signs']);
   });
 
   it('a failed reading is said, unless a newer one started or the Worker restarted', async () => {
     const session = createSession(page, engine.start, 'notation');
     void session.read();
-    engine.of('parse')[0]!.fail(new Error('boom'));
     await settle();
-    expect(log).toContain('status The text could not be read: boom. It is kept; edit it to try again.');
+    engine.of('animate')[0]!.fail(new Error('boom'));
+    await settle();
+    expect(log).toContain('status The text could not be read and animated: boom. It is kept; edit it to try again.');
     log.length = 0;
     void session.read();
+    await settle();
     void session.read();
-    engine.of('parse')[1]!.fail(new Error('old'));
-    engine.of('parse')[2]!.fail(new EngineRestarted('lost'));
+    await settle();
+    engine.of('animate')[1]!.fail(new Error('old'));
+    engine.of('animate')[2]!.fail(new EngineRestarted('lost'));
     await settle();
     expect(log.filter((l) => l.startsWith('status'))).toEqual([]);
   });
@@ -202,22 +228,19 @@ describe('the words the choices wrote', () => {
     session.wrote(written);
     expect(session.source).toBe('words');
     expect(page.notation.value).toBe('M1 M2');
-    engine.of('parse')[0]!.answer(parsed('M1 M2'));
     await settle();
-    expect(log).toContain('shown 1: hello A');
-    expect(engine.of('synthesize')[0]!.input.options).toEqual({ holds: [undefined, 10], roles: [undefined, 'letter'] });
+    expect(engine.calls.map((c) => [c.op, c.input])).toEqual([['animate', { text: 'M1 M2', glosses: ['hello', 'A'], options: { holds: [undefined, 10], roles: [undefined, 'letter'] } }]]);
   });
 
   it('no longer reach the notation once it was edited', async () => {
     const session = createSession(page, engine.start, 'words');
     session.wrote(written);
+    await settle();
     page.notation.value = 'M1 M3';
     session.notationTyped();
     vi.advanceTimersByTime(NOTATION_PAUSE_MS);
-    engine.of('parse')[1]!.answer(parsed('M1 M3'));
     await settle();
-    expect(log).toContain('shown 2: - -');
-    expect(engine.of('synthesize')[0]!.input.options).toEqual({});
+    expect(engine.of('animate')[1]!.input).toEqual({ text: 'M1 M3', options: {} });
   });
 });
 
@@ -231,19 +254,23 @@ describe('the engine', () => {
     expect(engine.starts()).toBe(1);
   });
 
-  it('after a restart reads the text again, but not a second time on the same text', () => {
+  it('after a restart reads the text again, but not a second time on the same text', async () => {
     const session = createSession(page, engine.start, 'notation');
     page.notation.value = 'M1';
     void session.read();
+    await settle();
     engine.restart('The engine stopped and was started again.');
     expect(log).toContain('status The engine stopped and was started again. Your text is kept and read again.');
-    expect(engine.of('parse')).toHaveLength(2);
+    await settle();
+    expect(engine.of('animate')).toHaveLength(2);
     engine.restart('The engine stopped and was started again.');
     expect(log).toContain('status The engine stopped and was started again. It stopped again on this text, which is kept but not read again until it is edited.');
-    expect(engine.of('parse')).toHaveLength(2);
+    await settle();
+    expect(engine.of('animate')).toHaveLength(2);
     page.notation.value = 'M2';
     engine.restart('Again.');
-    expect(engine.of('parse')).toHaveLength(3);
+    await settle();
+    expect(engine.of('animate')).toHaveLength(3);
   });
 });
 

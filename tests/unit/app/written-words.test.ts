@@ -6,7 +6,7 @@ import { BUNDLED_ASE } from '../../../src/dictionary/bundled.ts';
 import { Lexicon } from '../../../src/dictionary/lookup.ts';
 import { parseFsw } from '../../../src/notation/fsw.ts';
 import { chosenSigns } from '../../../src/app/words.ts';
-import { addGlosses, storedChoices, writtenOptions, writtenWords } from '../../../src/app/written-words.ts';
+import { storedChoices, writtenGlosses, writtenOptions, writtenWords } from '../../../src/app/written-words.ts';
 import { letterHold } from '../../../src/app/terms-panel.ts';
 
 const lexicon = new Lexicon([BUNDLED_ASE]);
@@ -40,18 +40,13 @@ describe('what the words wrote reaches only their own text', () => {
     { fsw: 'M508x515S1f720492x485', gloss: 'A', holdFrames: 12, role: 'letter' },
   ]);
 
-  it('the signs read from it get its glosses; a gloss of their own wins', () => {
-    const signs = parseFsw(written.text).signs;
-    signs[1]!.gloss = 'own';
-    addGlosses(signs, written.text, written);
-    expect(signs.map((s) => s.gloss)).toEqual(['hello', 'own']);
+  it('its glosses go with it, one per sign (the animate request gives them to the signs read)', () => {
+    expect(writtenGlosses(written.text, written)).toEqual(['hello', 'A']);
   });
 
   it('an edited notation gets no gloss, hold or role', () => {
     const edited = `${written.text} M500x500`;
-    const signs = parseFsw(edited).signs;
-    addGlosses(signs, edited, written);
-    expect(signs.map((s) => s.gloss)).toEqual([undefined, undefined, undefined]);
+    expect(writtenGlosses(edited, written)).toBeUndefined();
     expect(writtenOptions(edited, written)).toEqual({});
     expect(writtenOptions(written.text, written)).toEqual({ holds: [undefined, 12], roles: [undefined, 'letter'] });
   });
