@@ -1,6 +1,6 @@
 // The three.js stage: renderer, lights, camera with orbit/zoom/pan and presets, and the avatar.
 // It renders on demand (a pose or camera change marks it dirty) and never while the tab is hidden.
-import { Box3, Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Raycaster, Scene, SRGBColorSpace, Vector2, Vector3, WebGLRenderer } from 'three';
+import { Box3, Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Raycaster, Scene, SRGBColorSpace, Vector2, Vector3, WebGLRenderer, type Material, type Mesh, type Object3D, type SkinnedMesh } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Avatar } from '../avatar/binding.ts';
 import type { FbaClip } from '../mpeg4/clip.ts';
@@ -84,10 +84,22 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
     options.onContext?.('restored');
   });
   renderer.outputColorSpace = SRGBColorSpace;
+  // Opaque meshes drawn grouped by shader program, then in three's own order (material, depth):
+  // each change of program uploads the camera, the lights and the material's uniforms again, and
+  // three's order by material alone changed program at 11 of ada's 14 draws (now once per program: 6).
+  renderer.setOpaqueSort((a, b) => a.groupOrder - b.groupOrder || a.renderOrder - b.renderOrder || programOf(a.material) - programOf(b.material) || a.material.id - b.material.id || a.z - b.z || a.id - b.id);
+  const programOf = (material: Material) => (renderer.properties.get(material) as { currentProgram?: { id: number } }).currentProgram?.id ?? 0;
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   const scene = new Scene();
   scene.background = new Color(BACKGROUND);
   lightForSigning(scene);
+  // World matrices are kept by their owners, not recomputed for the whole scene at each draw (three's
+  // default): the lights stand still (updated here once), the camera is updated by the renderer (it
+  // has no parent), and the avatar's binding brings its matrices up to date in applyFrame and reset,
+  // redoing only the subtrees that moved (avatar/node-writer.ts) — three would recompose all 228
+  // nodes of ada's scene each frame.
+  scene.matrixWorldAutoUpdate = false;
+  scene.updateMatrixWorld(true);
   const camera = new PerspectiveCamera(30, 4 / 3, 0.01, 30);
   const controls = new OrbitControls(camera, canvas);
   controls.enableDamping = false;
@@ -148,7 +160,9 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       if (avatar) {
         // The skinned mesh moves far from its rest bounds while signing: never cull it.
         avatar.scene.traverse((o) => (o.frustumCulled = false));
+        oneProgramPerMaterial(avatar.scene);
         scene.add(avatar.scene);
+        avatar.scene.updateMatrixWorld(true); // now under this scene, which no longer does it per draw
         rest = restLandmarks(avatar);
         place(current);
       }
@@ -183,6 +197,7 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       if (contextLost) return Promise.resolve();
       performance.mark('stage:compile');
       const compiled = () => void performance.mark('stage:compiled');
+      oneProgramPerMaterial(next.scene); // the materials it will be drawn with
       // Without the extension compileAsync only polls the programs on timers: compile in order now.
       if (!renderer.extensions.has('KHR_parallel_shader_compile')) return Promise.resolve(renderer.compile(next.scene, camera, scene)).then(compiled);
       return renderer.compileAsync(next.scene, camera, scene).then(compiled);
@@ -204,6 +219,30 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       renderer.dispose();
     },
   };
+}
+
+/** Gives each mesh a material no mesh of another shader variant shares. glTF files share a material
+ * between primitives (ada's skin, hair and teeth are on the body without morph targets and on the
+ * head with 58), and three keeps one program per material: drawing the two meshes in turn made it
+ * look the program up again for each of them at every draw (parameters, cache key string) and upload
+ * all its uniforms anew. A copy is the same material (same parameters and shader), so the picture
+ * is the same. Idempotent: a material already used by one variant only is kept. */
+function oneProgramPerMaterial(root: Object3D): void {
+  /** Per material: the first variant seen using it, and the copies made for the others. */
+  const owners = new Map<Material, { variant: string; copies: Map<string, Material> }>();
+  root.traverse((o) => {
+    const mesh = o as Mesh;
+    if (!mesh.isMesh || Array.isArray(mesh.material)) return;
+    const morphs = mesh.geometry.morphAttributes;
+    const variant = `${(mesh as SkinnedMesh).isSkinnedMesh === true} ${morphs.position?.length ?? 0} ${morphs.normal?.length ?? 0} ${morphs.color?.length ?? 0}`;
+    const material = mesh.material;
+    const owner = owners.get(material);
+    if (!owner) return void owners.set(material, { variant, copies: new Map() });
+    if (owner.variant === variant) return;
+    let copy = owner.copies.get(variant);
+    if (!copy) owner.copies.set(variant, (copy = material.clone()));
+    mesh.material = copy;
+  });
 }
 
 /** Rest-pose landmarks the presets frame (metres, humanoid frame: +y up, the avatar faces +z),
