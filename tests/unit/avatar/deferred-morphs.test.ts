@@ -64,6 +64,8 @@ describe.each(AVATARS)('%s', (name) => {
       const differing = got.filter((attr, t) => attr.array.length !== want[t]!.array.length || attr.array.some((v, i) => v !== want[t]!.array[i]));
       expect(differing.length, `${m.name}: targets whose deltas differ`).toBe(0);
     });
+    // No pop at rest: with the morphs in, the neutral face is where it was drawn before they came.
+    expect(displacement(early, mouth, pose({}, {})).max, 'rest face moved by the morphs arriving').toBe(0);
     const moved = displacement(early, mouth, jaw).max;
     expect(moved).toBeGreaterThan(0.002);
     expect(moved).toBe(displacement(whole, region(whole, profileOf(name).sites.find((s) => s.name === 'mouth')!.position, 0.05), jaw).max);
