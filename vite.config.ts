@@ -22,11 +22,46 @@ function serveXite(): Plugin {
   };
 }
 
+/** index.html asks for the first view's code with the page (<link rel="modulepreload">): the stage
+ * (three.js) and the avatar's loader are dynamic imports of the first script (src/app/main.ts), so
+ * without this their download starts only once that script has been fetched and run — on a real
+ * network a round trip or more later. Only their chunks and what they import; the chunks the first
+ * script imports statically have their own preload already, and what comes after the first draw
+ * (fonts, dictionaries, curves, exporters) is not asked for early. */
+function preloadFirstView(modules: string[]): Plugin {
+  let base = '/';
+  return {
+    name: 'preload-first-view',
+    apply: 'build',
+    configResolved(config) {
+      base = config.base;
+    },
+    transformIndexHtml: {
+      order: 'post',
+      handler(_html, { bundle }) {
+        if (!bundle) return;
+        const chunks = Object.values(bundle).filter((c) => c.type === 'chunk');
+        const byName = new Map(chunks.map((c) => [c.fileName, c]));
+        const preloaded = new Set(chunks.filter((c) => c.isEntry).flatMap((c) => [c.fileName, ...c.imports]));
+        const files = new Set<string>();
+        const add = (name: string) => {
+          if (files.has(name) || preloaded.has(name) || !byName.has(name)) return;
+          files.add(name);
+          byName.get(name)!.imports.forEach(add);
+        };
+        for (const c of chunks) if (modules.some((m) => c.facadeModuleId?.endsWith(m))) add(c.fileName);
+        return [...files].map((file) => ({ tag: 'link', attrs: { rel: 'modulepreload', crossorigin: '', href: base + file }, injectTo: 'head' as const }));
+      },
+    },
+  };
+}
+
 // The app is a static site: everything runs in the browser, synthesis in a module Web Worker.
 // No source maps are shipped: the sources are in the repository, not on the kiosk.
 export default defineConfig({
   plugins: [
     serveXite(),
+    preloadFirstView(['/src/player/stage.ts', '/src/avatar/load.ts']),
     // The offline kiosk: a Workbox service worker precaches the app, its Worker, the SignWriting
     // fonts, both avatars and the bundled dictionary (in the JS). 'prompt': a new deployment waits
     // until the visitor accepts it (src/app/pwa.ts), so old and new files never mix on one page.
