@@ -26,7 +26,9 @@
 // - JS per rendered frame: each requestAnimationFrame callback that drew, timed around the callback
 //   (so it includes the WebGL calls' JS, not the GPU's work, which runs in Chromium's GPU process);
 //   when the app records its own split (window.__app.stats.frames) the share outside renderer.render
-//   is printed too.
+//   is printed too. The same callbacks' main-thread CPU time (Chromium's trace: FireAnimationFrame's
+//   thread duration, for the callbacks that drew) is printed beside them: on a loaded machine the
+//   wall clock also counts the time the thread waited for a core.
 import { execFileSync } from 'node:child_process';
 import { createServer, type Server } from 'node:http';
 import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
@@ -190,7 +192,10 @@ function probes() {
       drew = false;
       const start = performance.now();
       callback(time);
-      if (drew) bench.frames.push(performance.now() - start);
+      if (drew) {
+        bench.frames.push(performance.now() - start);
+        console.timeStamp('bench:drew'); // marks this callback in the trace (frame CPU time)
+      }
     });
   // The first view's breakdown (phases()): time in every WebGL call until the first avatar draw, then
   // the calls are unwrapped again, so the per-frame numbers are not the wrappers'.
@@ -288,6 +293,9 @@ interface Run {
   edits: Record<string, number | null>;
   frameP50: number;
   frameP90: number;
+  /** The same frames' main-thread CPU ms (trace). */
+  frameCpuP50: number;
+  frameCpuP90: number;
   appP50: number | null;
   appP90: number | null;
 }
@@ -387,6 +395,7 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
   if (args.has('verbose')) for (const s of before) console.log(`    ${(s.at - drawn.origin).toFixed(0).padStart(6)} ms ${(s.bytes / 1024).toFixed(1).padStart(8)} KB ${s.url}`);
   const edits: Record<string, number | null> = {};
   let frames: { all: number[]; app: number[] | null } = { all: [], app: null };
+  let cpuFrames: number[] = [];
   if (!FIRST_ONLY) {
     // The words' clip first: the edits replace it.
     await page.waitForFunction(() => document.body.dataset.clip !== undefined, null, { timeout: 60_000 });
@@ -403,7 +412,9 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
       window.__bench.frames = [];
       (window as { __app?: { stats: { frames?: { reset(): void } } } }).__app?.stats.frames?.reset();
     });
+    await browser.startTracing(page, { categories: ['devtools.timeline'] });
     await page.waitForTimeout(2500);
+    cpuFrames = drawnFrameCpu(await browser.stopTracing());
     frames = await page.evaluate(() => {
       const split = (window as { __app?: { stats: { frames?: { outsideRender(): number[] } } } }).__app?.stats.frames;
       return { all: window.__bench.frames, app: split ? split.outsideRender() : null };
@@ -423,9 +434,21 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
     edits,
     frameP50: pct(frames.all, 50),
     frameP90: pct(frames.all, 90),
+    frameCpuP50: pct(cpuFrames, 50),
+    frameCpuP90: pct(cpuFrames, 90),
     appP50: frames.app ? pct(frames.app, 50) : null,
     appP90: frames.app ? pct(frames.app, 90) : null,
   };
+}
+
+/** Main-thread CPU ms of each animation-frame callback that drew (the probes' 'bench:drew' time stamp
+ * inside it), from a devtools.timeline trace: FireAnimationFrame's tdur (µs). */
+function drawnFrameCpu(trace: Buffer): number[] {
+  const events = (JSON.parse(trace.toString()) as { traceEvents: { name: string; ph: string; ts: number; dur?: number; tdur?: number; tid: number; args?: { data?: { message?: string } } }[] }).traceEvents;
+  const marks = events.filter((e) => e.name === 'TimeStamp' && e.args?.data?.message === 'bench:drew');
+  return events
+    .filter((e) => e.name === 'FireAnimationFrame' && e.ph === 'X' && e.tdur !== undefined && marks.some((m) => m.tid === e.tid && m.ts >= e.ts && m.ts <= e.ts + e.dur!))
+    .map((e) => e.tdur! / 1000);
 }
 
 /** One cold load of a floor page: ms to its first-draw mark, and the CPU ms until then. */
@@ -527,6 +550,7 @@ async function main() {
     console.log(`    ${kind}: engine requests / ms request→answer / of which in the Worker / outside the engine  ${rows.map((r, i) => `${i + 1}: ${part(r, 'requests', '')} / ${part(r, 'engineMs', '')} / ${part(r, 'workerMs', '')} / ${part(r, 'restMs', '')}`).join(' · ')}`);
   }
   console.log(`  JS per rendered frame while signing (rAF callback incl. WebGL calls) p50 ${fmt(col('frameP50'), 2, ' ms')} · p90 ${fmt(col('frameP90'), 2, ' ms')}`);
+  console.log(`    the same callbacks' main-thread CPU time (trace) p50 ${fmt(col('frameCpuP50'), 2, ' ms')} · p90 ${fmt(col('frameCpuP90'), 2, ' ms')}`);
   if (runs.every((r) => r.appP50 !== null)) console.log(`    of which outside renderer.render (app's own split) p50 ${fmt(col('appP50'), 2, ' ms')} · p90 ${fmt(col('appP90'), 2, ' ms')}`);
 }
 
