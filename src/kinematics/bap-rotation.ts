@@ -60,14 +60,26 @@ export function jointRotation(row: ArrayLike<number>, offset: number, baps: Join
  * Axes a joint lacks must be zero in q for an exact answer; they are dropped.
  */
 export function decompose(q: Readonly<Quat>): { x: number; y: number; z: number } {
-  return { x: decomposeX(q), z: decomposeZ(q), y: decomposeY(q) };
+  const y = decomposeY(q);
+  return { x: decomposeX(q, y), z: decomposeZ(q), y };
 }
 
+// |R01| = |sin z| above this is gimbal lock for x and y (cos z < 4.5e-5): there R21, R11, R02 and
+// R00 are all cos z times a factor, so x and y each come out of atan2 of rounding noise (1e-4 rad
+// apart from the rotation at cos z ≈ 1e-12) and only their sum or difference is defined.
+const GIMBAL_LOCK = 1 - 1e-9;
+
 // Each angle of decompose alone, from the rotation matrix entries it needs: x from R21 and R11, z
-// from R01, y (decomposeY) from R02 and R00.
-function decomposeX(q: Readonly<Quat>): number {
+// from R01, y (decomposeY) from R02 and R00. At gimbal lock x is taken from the sum or difference
+// R10 and R12 define, given the y the joint keeps (0 when it has no y axis).
+function decomposeX(q: Readonly<Quat>, keptY: number): number {
   const x = q[0], y = q[1], z = q[2], w = q[3];
-  return Math.atan2(2 * (y * z + x * w), 1 - 2 * (x * x + z * z));
+  const sinZ = -2 * (x * y - z * w);
+  if (Math.abs(sinZ) < GIMBAL_LOCK) return Math.atan2(2 * (y * z + x * w), 1 - 2 * (x * x + z * z));
+  const r10 = 2 * (x * y + z * w), r12 = 2 * (y * z - x * w);
+  // z = +π/2: R10 = cos(a − b), R12 = sin(b − a); z = −π/2: R10 = −cos(a + b), R12 = −sin(a + b).
+  const a = sinZ > 0 ? keptY - Math.atan2(r12, r10) : Math.atan2(-r12, -r10) - keptY;
+  return Math.atan2(Math.sin(a), Math.cos(a));
 }
 
 function decomposeZ(q: Readonly<Quat>): number {
@@ -86,7 +98,8 @@ export function writeJointRotation(q: Readonly<Quat>, baps: JointBaps, row: Int3
   // Only the angles of the axes the joint has (the arms on every frame, every turning joint of a
   // transition), without decompose's object.
   const { column, sign } = baps;
-  if (column.y >= 0) row[offset + column.y] = Math.round((decomposeY(q) * sign.y) / STEP);
+  const y = column.y >= 0 ? decomposeY(q) : 0;
+  if (column.y >= 0) row[offset + column.y] = Math.round((y * sign.y) / STEP);
   if (column.z >= 0) row[offset + column.z] = Math.round((decomposeZ(q) * sign.z) / STEP);
-  if (column.x >= 0) row[offset + column.x] = Math.round((decomposeX(q) * sign.x) / STEP);
+  if (column.x >= 0) row[offset + column.x] = Math.round((decomposeX(q, y) * sign.x) / STEP);
 }

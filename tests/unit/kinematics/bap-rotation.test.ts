@@ -45,6 +45,24 @@ describe('BAP values ⇄ joint rotations', () => {
     );
   });
 
+  it('decompose inverts the composition at gimbal lock (z = ±90°), where x and y alone are rounding noise', () => {
+    const shoulder = JOINT_BAPS.get('l_shoulder')!;
+    // fast-check's counterexample: cos z ≈ 1e-12, x and y read from atan2 of noise missed by 1.04e-4 rad.
+    const found = normalize([0.99999999999195, 0.99999999999477, -0.99999999999957, 0.99999999999987]);
+    const check = (q: Quat) => {
+      const r = row();
+      writeJointRotation(q, shoulder, r, 0);
+      expect(angleBetween(jointRotation(r, 0, shoulder), q)).toBeLessThan(2e-5);
+    };
+    check(found);
+    fc.assert(
+      fc.property(fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }), fc.boolean(), fc.double({ min: 0, max: 1e-6, noNaN: true }), (a, b, up, off) => {
+        const z = (up ? 1 : -1) * (Math.PI / 2 - off);
+        check(normalize(mul(axisAngle([1, 0, 0], a), mul(axisAngle([0, 0, 1], z), axisAngle([0, 1, 0], b)))));
+      }),
+    );
+  });
+
   it('decompose reads back Rx·Rz·Ry angles', () => {
     const q = mul(axisAngle([1, 0, 0], 0.3), mul(axisAngle([0, 0, 1], -0.5), axisAngle([0, 1, 0], 1.1)));
     const a = decompose(q);
