@@ -29,14 +29,8 @@ export function mul(a: Readonly<Quat>, b: Readonly<Quat>): Quat {
 /** a·b written into `out`, which may be a or b. */
 export function mulInto(out: Quat, a: Readonly<Quat>, b: Readonly<Quat>): Quat {
   // Indexed reads, not destructuring: this is the hottest function of synthesis, and destructuring
-  // runs the array iterator where V8 cannot prove the tuple's shape. All read before any write.
-  const ax = a[0], ay = a[1], az = a[2], aw = a[3];
-  const bx = b[0], by = b[1], bz = b[2], bw = b[3];
-  out[0] = aw * bx + ax * bw + ay * bz - az * by;
-  out[1] = aw * by - ax * bz + ay * bw + az * bx;
-  out[2] = aw * bz + ax * by - ay * bx + az * bw;
-  out[3] = aw * bw - ax * bx - ay * by - az * bz;
-  return out;
+  // runs the array iterator where V8 cannot prove the tuple's shape.
+  return productInto(out, a[0], a[1], a[2], a[3], b);
 }
 
 export function conjugate(q: Readonly<Quat>): Quat {
@@ -45,7 +39,11 @@ export function conjugate(q: Readonly<Quat>): Quat {
 
 /** conj(a)·b written into `out` (the turn from a to b), which may be a or b. */
 export function conjugateMulInto(out: Quat, a: Readonly<Quat>, b: Readonly<Quat>): Quat {
-  const ax = -a[0], ay = -a[1], az = -a[2], aw = a[3];
+  return productInto(out, -a[0], -a[1], -a[2], a[3], b);
+}
+
+// The Hamilton product (ax, ay, az, aw)·b into out; everything is read before out is written.
+function productInto(out: Quat, ax: number, ay: number, az: number, aw: number, b: Readonly<Quat>): Quat {
   const bx = b[0], by = b[1], bz = b[2], bw = b[3];
   out[0] = aw * bx + ax * bw + ay * bz - az * by;
   out[1] = aw * by - ax * bz + ay * bw + az * bx;
