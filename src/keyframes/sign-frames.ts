@@ -18,9 +18,6 @@ import type { Rig } from './rig.ts';
 import { signTiming } from './timing.ts';
 import type { Diagnostic } from '../diagnostic.ts';
 
-// The rig a sign is made with, for callers that make signs one by one (scripts/synthesis-golden.ts).
-export { makeRig, type Rig } from './rig.ts';
-
 export interface SignFrames {
   bap: Int32Array; // frames × 186
   fap: Int32Array; // frames × 68
