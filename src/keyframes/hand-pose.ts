@@ -1,7 +1,7 @@
 // A hand's pose on one frame from its progress: the finger BAPs (its hand shapes blended, finger
 // movements' flexion added) and the goal its arm is solved for (finger and palm directions, place).
 import { BAPS } from '../../tables/bap.ts';
-import { add, scale, unit, type Vec3 } from '../kinematics/vec.ts';
+import { add, hypot, type Vec3 } from '../kinematics/vec.ts';
 import type { Skeleton } from '../kinematics/skeleton.ts';
 import { handshapeBapIds } from '../interpret/handshape.ts';
 import type { HandPlan, HandSide } from '../interpret/plan.ts';
@@ -12,8 +12,16 @@ import { shapeSegment, type Progress } from './hand-progress.ts';
  * where it is: the notation's place moved along its paths (metres). */
 export function handGoal(hand: HandPlan, p: Progress): { finger: Vec3; palm: Vec3; at: Vec3 } {
   const { a, b, u } = shapeSegment(hand, p.shape);
-  const mix = (v: Vec3, w: Vec3) => unit(add(scale(v, 1 - u), scale(w, u)));
-  return { finger: mix(a.finger, b.finger), palm: mix(a.palm, b.palm), at: add(hand.at, p.offset) };
+  return { finger: mix(a.finger, b.finger, u), palm: mix(a.palm, b.palm, u), at: add(hand.at, p.offset) };
+}
+
+/** unit(v·(1 − u) + w·u) in one array: handGoal runs for each hand on every frame. */
+function mix(v: Readonly<Vec3>, w: Readonly<Vec3>, u: number): Vec3 {
+  const x = v[0] * (1 - u) + w[0] * u;
+  const y = v[1] * (1 - u) + w[1] * u;
+  const z = v[2] * (1 - u) + w[2] * u;
+  const n = hypot(x, y, z) || 1;
+  return [x / n, y / n, z / n];
 }
 
 /** Writes the hand's finger BAPs into the row at `offset` of `bap` (1e-5 rad): its shapes fitted to

@@ -3,7 +3,7 @@
 // by quaternion slerp with ease in/out (default) or each BAP linearly (the paper); FAPs linearly.
 import { BAP_COUNT, FAP_COUNT, type FbaClip } from '../mpeg4/clip.ts';
 import { jointRotation, writeJointRotation } from '../kinematics/bap-rotation.ts';
-import { slerp, type Quat } from '../kinematics/quat.ts';
+import { slerpArc, slerpAt, type Quat, type SlerpArc } from '../kinematics/quat.ts';
 import { smoothstep } from '../kinematics/vec.ts';
 import type { Diagnostic } from '../diagnostic.ts';
 import type { SignFrames } from './sign-frames.ts';
@@ -42,18 +42,29 @@ export function assemble(parts: readonly Part[], rig: Rig, options: SentenceOpti
   const fap = new Int32Array(total * FAP_COUNT);
   const spans: FbaClip['spans'] = [];
   let at = 1; // frame 0 is neutral (all zeros)
-  const copyRow = (from: Int32Array, fromFrame: number, to: Int32Array, toFrame: number, stride: number) => to.set(from.subarray(fromFrame * stride, (fromFrame + 1) * stride), toFrame * stride);
+  // Rows are copied within the clip (copyWithin: no view objects for a hold's every frame).
+  const repeatRow = () => {
+    bap.copyWithin(at * BAP_COUNT, (at - 1) * BAP_COUNT, at * BAP_COUNT);
+    fap.copyWithin(at * FAP_COUNT, (at - 1) * FAP_COUNT, at * FAP_COUNT);
+    at++;
+  };
 
-  const transition = (toBap: Int32Array, toFap: Int32Array, toFrame: number) => {
-    // Frames at, …, at+T−1 blend from the frame before `at` to the target row.
+  const transition = (toBap: Int32Array, toFap: Int32Array) => {
+    // Frames at, …, at+T−1 blend from the frame before `at` to the target row (row 0 of toBap/toFap).
     const prev = at - 1;
-    const turning = options.interpolation === 'slerp' ? turningJoints(bap, prev, toBap, toFrame, rig) : [];
+    const slerp = options.interpolation === 'slerp';
+    const turning = slerp ? turningJoints(bap, prev, toBap, rig) : [];
+    // Columns equal at both ends keep their value on every frame (a + (b − a)·u = a): the row before
+    // is copied and only the others are blended; a turning joint's columns are written by its slerp.
+    const bapColumns = changingColumns(bap, prev, toBap, BAP_COUNT, turning);
+    const fapColumns = changingColumns(fap, prev, toFap, FAP_COUNT, []);
     for (let i = 0; i < T; i++) {
       const u = (i + 1) / (T + 1);
-      blendRow(bap, prev, toBap, toFrame, bap, at + i, u, turning, options.interpolation);
-      for (let c = 0; c < FAP_COUNT; c++) {
+      blendRow(bap, prev, toBap, bap, at + i, slerp ? smoothstep(u) : u, bapColumns, turning);
+      fap.copyWithin((at + i) * FAP_COUNT, prev * FAP_COUNT, (prev + 1) * FAP_COUNT);
+      for (const c of fapColumns) {
         const a = fap[prev * FAP_COUNT + c]!;
-        const b = toFap[toFrame * FAP_COUNT + c]!;
+        const b = toFap[c]!;
         fap[(at + i) * FAP_COUNT + c] = Math.round(a + (b - a) * u);
       }
     }
@@ -62,31 +73,22 @@ export function assemble(parts: readonly Part[], rig: Rig, options: SentenceOpti
 
   for (const p of parts) {
     if (p.kind === 'pause') {
-      const n = Math.round(p.seconds * options.frameRate);
-      for (let i = 0; i < n; i++) {
-        copyRow(bap, at - 1, bap, at, BAP_COUNT);
-        copyRow(fap, at - 1, fap, at, FAP_COUNT);
-        at++;
-      }
+      for (let i = 0, n = Math.round(p.seconds * options.frameRate); i < n; i++) repeatRow();
       continue;
     }
     const f = p.frames;
-    transition(f.bap, f.fap, 0);
+    transition(f.bap, f.fap);
     const start = at;
     bap.set(f.bap, at * BAP_COUNT);
     fap.set(f.fap, at * FAP_COUNT);
     at += f.frames;
     spans.push({ sign: p.sign, start, end: at });
-    for (let i = 0, hold = holdOf(p.sign); i < hold; i++) {
-      copyRow(bap, at - 1, bap, at, BAP_COUNT);
-      copyRow(fap, at - 1, fap, at, FAP_COUNT);
-      at++;
-    }
+    for (let i = 0, hold = holdOf(p.sign); i < hold; i++) repeatRow();
   }
   if (signs.length > 0) {
     const neutralBap = new Int32Array(BAP_COUNT);
     const neutralFap = new Int32Array(FAP_COUNT);
-    transition(neutralBap, neutralFap, 0);
+    transition(neutralBap, neutralFap);
     at++; // the closing neutral frame stays zero
   }
   // The rows were counted exactly, so they are returned as they are (a copy only if not).
@@ -101,22 +103,21 @@ function movingColumns(values: Int32Array, stride: number): Uint8Array {
   return mask;
 }
 
-/** A joint a transition turns: its BAP columns and its rotations at both ends. */
+/** A joint a transition turns: its BAP columns and the arc between its rotations at both ends. */
 interface Turning {
   baps: Rig['driven'][number]['baps'];
-  from: Readonly<Quat>;
-  to: Readonly<Quat>;
+  arc: SlerpArc;
 }
 
 /** The driven joints not at rest on both sides of a transition (the rest blend linearly to zeros),
- * with their two rotations: the same for every frame of the transition, so read once. */
-function turningJoints(a: Int32Array, aFrame: number, b: Int32Array, bFrame: number, rig: Rig): Turning[] {
+ * with the arc between their two rotations: the same for every frame of the transition, so made
+ * once. `b` is the target row (its row 0). */
+function turningJoints(a: Int32Array, aFrame: number, b: Int32Array, rig: Rig): Turning[] {
   const rowA = a.subarray(aFrame * BAP_COUNT, (aFrame + 1) * BAP_COUNT);
-  const rowB = b.subarray(bFrame * BAP_COUNT, (bFrame + 1) * BAP_COUNT);
   const turning: Turning[] = [];
   for (const d of rig.driven) {
-    if (still(rowA, d.baps) && still(rowB, d.baps)) continue;
-    turning.push({ baps: d.baps, from: jointRotation(rowA, 0, d.baps), to: jointRotation(rowB, 0, d.baps) });
+    if (still(rowA, d.baps) && still(b, d.baps)) continue;
+    turning.push({ baps: d.baps, arc: slerpArc(jointRotation(rowA, 0, d.baps), jointRotation(b, 0, d.baps)) });
   }
   return turning;
 }
@@ -126,17 +127,27 @@ const still = (row: Int32Array, baps: Turning['baps']) => {
   return (x < 0 || row[x] === 0) && (y < 0 || row[y] === 0) && (z < 0 || row[z] === 0);
 };
 
-/** One blended BAP row: per joint slerp of the two rotations (eased), or linear per BAP. */
-function blendRow(a: Int32Array, aFrame: number, b: Int32Array, bFrame: number, out: Int32Array, outFrame: number, u: number, turning: readonly Turning[], mode: 'slerp' | 'linear') {
+/** The columns (of `stride`) that differ between row `aFrame` of a and row 0 of b, but those of the
+ * turning joints. */
+function changingColumns(a: Int32Array, aFrame: number, b: Int32Array, stride: number, turning: readonly Turning[]): number[] {
+  const ao = aFrame * stride;
+  const skip = new Uint8Array(stride);
+  for (const t of turning) for (const c of [t.baps.column.x, t.baps.column.y, t.baps.column.z]) if (c >= 0) skip[c] = 1;
+  const columns: number[] = [];
+  for (let c = 0; c < stride; c++) if (!skip[c] && a[ao + c] !== b[c]) columns.push(c);
+  return columns;
+}
+
+/** Slerp's scratch rotation. */
+const BLENDED: Quat = [0, 0, 0, 0];
+
+/** One blended BAP row over the row before (copied): the changing `columns` linearly by `e`, each
+ * turning joint by slerp along its arc (with the eased `e`; slerp mode only has turning joints). */
+function blendRow(a: Int32Array, aFrame: number, b: Int32Array, out: Int32Array, outFrame: number, e: number, columns: readonly number[], turning: readonly Turning[]) {
   const ao = aFrame * BAP_COUNT;
-  const bo = bFrame * BAP_COUNT;
   const oo = outFrame * BAP_COUNT;
-  if (mode === 'linear') {
-    for (let c = 0; c < BAP_COUNT; c++) out[oo + c] = Math.round(a[ao + c]! + (b[bo + c]! - a[ao + c]!) * u);
-    return;
-  }
-  const e = smoothstep(u);
+  out.copyWithin(oo, ao, ao + BAP_COUNT);
   // Translations and joints the avatar lacks blend linearly; the rest by slerp.
-  for (let c = 0; c < BAP_COUNT; c++) out[oo + c] = Math.round(a[ao + c]! + (b[bo + c]! - a[ao + c]!) * e);
-  for (const t of turning) writeJointRotation(slerp(t.from, t.to, e), t.baps, out, oo);
+  for (const c of columns) out[oo + c] = Math.round(a[ao + c]! + (b[c]! - a[ao + c]!) * e);
+  for (const t of turning) writeJointRotation(slerpAt(BLENDED, t.arc, e), t.baps, out, oo);
 }

@@ -2,7 +2,7 @@
 // tables/bap.ts declares (BAP_COMPOSITION): q = Rx · Rz · Ry, twist about the bone first.
 import { BAPS, BAP_COMPOSITION, BAP_UNITS } from '../../tables/bap.ts';
 import type { HAnimJointName } from '../../tables/hanim-joints.ts';
-import { axisAngle, mul, type Quat, IDENTITY } from './quat.ts';
+import { axisAngleInto, mulInto, type Quat, IDENTITY } from './quat.ts';
 
 const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] } as const;
 type Axis = keyof typeof AXES;
@@ -42,18 +42,24 @@ const STEP = BAP_UNITS.angle.step;
  * Example: with r_elbow_flexion (id 39, −X) = 157080 → axisAngle([−1, 0, 0], π/2).
  */
 export function jointRotation(row: ArrayLike<number>, offset: number, baps: JointBaps): Readonly<Quat> {
-  let q: Readonly<Quat> = IDENTITY; // shared and never written: most joints are at rest in most frames
   // BAP_COMPOSITION.order (y, z, x; checked above) written out: synthesis calls this for every
   // joint of every frame, and a loop over axis names looks each column up by a string key.
   const { column, sign } = baps;
   const y = column.y < 0 ? 0 : (row[offset + column.y] ?? 0);
-  if (y !== 0) q = mul(axisAngle(AXES.y, sign.y * y * STEP), q);
   const z = column.z < 0 ? 0 : (row[offset + column.z] ?? 0);
-  if (z !== 0) q = mul(axisAngle(AXES.z, sign.z * z * STEP), q);
   const x = column.x < 0 ? 0 : (row[offset + column.x] ?? 0);
-  if (x !== 0) q = mul(axisAngle(AXES.x, sign.x * x * STEP), q);
+  // Shared and never written: most joints are at rest in most frames.
+  if (y === 0 && z === 0 && x === 0) return IDENTITY;
+  // q = Rx · Rz · Ry, each turn multiplied in place onto the one answer array.
+  const q: Quat = [0, 0, 0, 1];
+  if (y !== 0) mulInto(q, axisAngleInto(TURN, AXES.y, sign.y * y * STEP), q);
+  if (z !== 0) mulInto(q, axisAngleInto(TURN, AXES.z, sign.z * z * STEP), q);
+  if (x !== 0) mulInto(q, axisAngleInto(TURN, AXES.x, sign.x * x * STEP), q);
   return q;
 }
+
+/** jointRotation's scratch for the turn about one axis. */
+const TURN: Quat = [0, 0, 0, 0];
 
 /**
  * The BAP angles (radians, before the table's sign) that reproduce rotation q as Rx(a)·Rz(b)·Ry(c).

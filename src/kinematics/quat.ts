@@ -1,6 +1,6 @@
 // Minimal rotation math on plain tuples for the pure core (three.js stays in the avatar binding).
 // Quaternions are [x, y, z, w], unit length; vectors (./vec.ts) [x, y, z] in the humanoid frame, metres.
-import { cross, dot, unit, type Vec3 } from './vec.ts';
+import { cross, dot, hypot, unit, type Vec3 } from './vec.ts';
 
 export type Quat = [number, number, number, number];
 
@@ -58,7 +58,7 @@ export function normalize(q: Readonly<Quat>): Quat {
 
 /** normalize written into `out`, which may be q. */
 export function normalizeInto(out: Quat, q: Readonly<Quat>): Quat {
-  const n = Math.hypot(q[0], q[1], q[2], q[3]) || 1;
+  const n = hypot(q[0], q[1], q[2], q[3]) || 1;
   out[0] = q[0] / n;
   out[1] = q[1] / n;
   out[2] = q[2] / n;
@@ -87,21 +87,51 @@ export function rotateInto(out: Vec3, q: Readonly<Quat>, v: Readonly<Vec3>): Vec
 
 /** Spherical linear interpolation, shortest path. */
 export function slerp(a: Readonly<Quat>, b: Readonly<Quat>, t: number): Quat {
-  let bx = b[0], by = b[1], bz = b[2], bw = b[3];
-  let cos = a[0] * bx + a[1] * by + a[2] * bz + a[3] * bw;
+  return slerpAt([0, 0, 0, 0], slerpArc(a, b), t);
+}
+
+/** The shortest arc from a to b, set up once for sampling at many t (slerpAt): b on a's side,
+ * and the angle between them. */
+export interface SlerpArc {
+  a: Readonly<Quat>;
+  b: Quat;
+  cos: number;
+  theta: number;
+  sin: number;
+}
+
+export function slerpArc(a: Readonly<Quat>, b: Readonly<Quat>): SlerpArc {
+  const to: Quat = [b[0], b[1], b[2], b[3]];
+  let cos = a[0] * to[0] + a[1] * to[1] + a[2] * to[2] + a[3] * to[3];
   if (cos < 0) {
     cos = -cos;
-    bx = -bx;
-    by = -by;
-    bz = -bz;
-    bw = -bw;
+    to[0] = -to[0];
+    to[1] = -to[1];
+    to[2] = -to[2];
+    to[3] = -to[3];
   }
-  if (cos > 0.9995) return normalize([a[0] + (bx - a[0]) * t, a[1] + (by - a[1]) * t, a[2] + (bz - a[2]) * t, a[3] + (bw - a[3]) * t]);
-  const theta = Math.acos(cos);
-  const sin = Math.sin(theta);
-  const wa = Math.sin((1 - t) * theta) / sin;
-  const wb = Math.sin(t * theta) / sin;
-  return [a[0] * wa + bx * wb, a[1] * wa + by * wb, a[2] * wa + bz * wb, a[3] * wa + bw * wb];
+  // Nearly equal rotations are interpolated linearly and normalized (slerpAt): no angle needed.
+  const theta = cos > 0.9995 ? 0 : Math.acos(cos);
+  return { a, b: to, cos, theta, sin: cos > 0.9995 ? 0 : Math.sin(theta) };
+}
+
+/** slerp(arc.a, arc.b, t) written into `out`. */
+export function slerpAt(out: Quat, arc: SlerpArc, t: number): Quat {
+  const { a, b } = arc;
+  if (arc.cos > 0.9995) {
+    out[0] = a[0] + (b[0] - a[0]) * t;
+    out[1] = a[1] + (b[1] - a[1]) * t;
+    out[2] = a[2] + (b[2] - a[2]) * t;
+    out[3] = a[3] + (b[3] - a[3]) * t;
+    return normalizeInto(out, out);
+  }
+  const wa = Math.sin((1 - t) * arc.theta) / arc.sin;
+  const wb = Math.sin(t * arc.theta) / arc.sin;
+  out[0] = a[0] * wa + b[0] * wb;
+  out[1] = a[1] * wa + b[1] * wb;
+  out[2] = a[2] * wa + b[2] * wb;
+  out[3] = a[3] * wa + b[3] * wb;
+  return out;
 }
 
 /** The shortest rotation taking unit vector `from` onto unit vector `to`. */

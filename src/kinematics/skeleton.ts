@@ -2,7 +2,7 @@
 // it. Synthesis aims hands with it; the avatar binding builds one from the glTF so the same numbers
 // describe what the avatar will do.
 import type { HAnimJointName, HAnimSiteName } from '../../tables/hanim-joints.ts';
-import { axisAngle, conjugate, mul, rotate, IDENTITY, type Quat } from './quat.ts';
+import { axisAngle, conjugate, mul, mulInto, rotate, rotateInto, IDENTITY, type Quat } from './quat.ts';
 import { add, sub, type Vec3 } from './vec.ts';
 
 export interface SkeletonJoint {
@@ -72,15 +72,23 @@ export function forwardKinematics(skeleton: Skeleton, local: readonly (Readonly<
     const i = only ? only[k]! : k;
     const joint = skeleton.joints[i]!;
     const q = local[i] ?? IDENTITY;
+    const c = joint.center;
     if (joint.parent < 0) {
-      rotation[i] = [...q];
-      position[i] = [...joint.center];
+      rotation[i] = [q[0], q[1], q[2], q[3]];
+      position[i] = [c[0], c[1], c[2]];
       continue;
     }
-    const parent = skeleton.joints[joint.parent]!;
+    const parentCenter = skeleton.joints[joint.parent]!.center;
     const parentRotation = rotation[joint.parent]!;
-    rotation[i] = mul(parentRotation, q);
-    position[i] = add(position[joint.parent]!, rotate(parentRotation, sub(joint.center, parent.center)));
+    rotation[i] = mulInto([0, 0, 0, 0], parentRotation, q);
+    // parent position + parent rotation · (centre − parent centre), in one array.
+    const at: Vec3 = [c[0] - parentCenter[0], c[1] - parentCenter[1], c[2] - parentCenter[2]];
+    rotateInto(at, parentRotation, at);
+    const from = position[joint.parent]!;
+    at[0] += from[0];
+    at[1] += from[1];
+    at[2] += from[2];
+    position[i] = at;
   }
   return { rotation, position };
 }

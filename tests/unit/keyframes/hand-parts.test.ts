@@ -7,7 +7,7 @@ import { handRotation } from '../../../src/keyframes/arm-ik.ts';
 import { jointRotation } from '../../../src/kinematics/bap-rotation.ts';
 import { IDENTITY, axisAngle, rotate, type Quat } from '../../../src/kinematics/quat.ts';
 import { add, distance, dot, scale, sub, unit, type Vec3 } from '../../../src/kinematics/vec.ts';
-import { forwardKinematics } from '../../../src/kinematics/skeleton.ts';
+import { forwardKinematics, sitePosition } from '../../../src/kinematics/skeleton.ts';
 import { BAP_COUNT } from '../../../src/mpeg4/clip.ts';
 import { HAND, planOf, rig, skeleton } from './sign-parts.ts';
 
@@ -80,6 +80,20 @@ describe('handSurfaces', () => {
     expect(palm.normal).toEqual(rotate(pose.rotation[rig.chains.l.wrist]!, rig.chains.l.restPalm));
     expect(back.normal).toEqual(scale(palm.normal, -1));
     expect(distance(palm.point, back.point)).toBeCloseTo(0.026, 9);
+  });
+
+  it('each hand surface where its part of the posed hand is: fingertips at the middle fingertip, the fingers between its last two joints, the edges beside the index and little knuckles', () => {
+    const shaped = forwardKinematics(skeleton, [...rest.slice(0, rig.chains.r.wrist), axisAngle([0, 0, 1], 0.4), ...rest.slice(rig.chains.r.wrist + 1)]);
+    const at = (name: string) => shaped.position[skeleton.joints.findIndex((j) => j.name === name)]!;
+    const s = new Map(handSurfaces(rig, 'r', shaped, false).map((x) => [x.name, x]));
+    expect(s.get('r_fingertips')!.point).toEqual(sitePosition(skeleton, shaped, rig.sites.get('r_middle_distal_tip')!));
+    expect(s.get('r_palm')!.point).toEqual(sitePosition(skeleton, shaped, rig.palms.r.site));
+    const n = s.get('r_palm')!.normal;
+    expect(distance(s.get('r_fingers')!.point, add(scale(add(at('r_middle2'), at('r_middle3')), 0.5), scale(n, 0.008)))).toBeLessThan(1e-12);
+    const radial = unit(sub(at('r_index1'), at('r_pinky1')));
+    expect(s.get('r_radial_edge')!.normal).toEqual(radial);
+    expect(distance(s.get('r_radial_edge')!.point, at('r_index1'))).toBeCloseTo(0.011, 9);
+    expect(distance(s.get('r_ulnar_edge')!.point, at('r_pinky1'))).toBeCloseTo(0.011, 9);
   });
 
   it('the forearm: four sides a forearm radius (2.8 cm) from its middle', () => {
