@@ -1,6 +1,6 @@
 // The three.js stage: renderer, lights, camera with orbit/zoom/pan and presets, and the avatar.
 // It renders on demand (a pose or camera change marks it dirty) and never while the tab is hidden.
-import { Box3, Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Raycaster, Scene, SRGBColorSpace, Vector2, Vector3, WebGLRenderer, type Material, type Mesh, type Object3D, type SkinnedMesh } from 'three';
+import { Box3, Color, DirectionalLight, HemisphereLight, Matrix4, PerspectiveCamera, Raycaster, Scene, SRGBColorSpace, Vector2, Vector3, WebGLRenderer, type Material, type Mesh, type Object3D, type SkinnedMesh } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Avatar } from '../avatar/binding.ts';
 import type { FbaClip } from '../mpeg4/clip.ts';
@@ -269,7 +269,7 @@ export interface RestLandmarks {
 export function restLandmarks(avatar: Avatar): RestLandmarks {
   const at = (joint: string) => avatar.jointPosition(joint);
   return {
-    top: new Box3().setFromObject(avatar.scene, true).max.y,
+    top: restTop(avatar.scene),
     waist: at('navel')[1],
     chest: at('sternum')[1],
     elbows: Math.max(Math.abs(at('l_elbow')[0]), Math.abs(at('r_elbow')[0])),
@@ -279,6 +279,45 @@ export function restLandmarks(avatar: Avatar): RestLandmarks {
     face: at('nose_tip')[2] - 0.05,
     ...mouthOf(avatar),
   };
+}
+
+/** Metres: at a pose within NEAR_BIND of the bind pose, a vertex is drawn within this of its bind
+ * position (bone matrices off by 1e-6 per element move a point 2 m out by under 0.01 mm). */
+const BIND_MARGIN = 1e-3;
+const NEAR_BIND = 1e-6;
+
+/** The highest point of the meshes as drawn (metres, scene frame): bit for bit what
+ * Box3.setFromObject(root, true).max.y gives, at a fraction of its cost (it skins every vertex in
+ * JavaScript: ~50 ms before the first draw here). At rest the skinning moves nothing (every bone
+ * where the mesh was bound, no morph weighed in), so the top vertex is among those whose bind
+ * position is within BIND_MARGIN of the highest bind position: only those are skinned, as three does.
+ * Meshes away from their bind pose are skinned whole. */
+function restTop(root: Object3D): number {
+  root.updateMatrixWorld(true);
+  let top = -Infinity;
+  const atBind: { mesh: SkinnedMesh; y: Float64Array }[] = [];
+  root.traverse((o) => {
+    const mesh = o as SkinnedMesh;
+    const position = mesh.isMesh ? mesh.geometry.attributes.position : undefined;
+    if (!position) return;
+    if (mesh.isSkinnedMesh && !mesh.morphTargetInfluences?.some((w) => w !== 0) && nearBind(mesh.skeleton)) {
+      const e = mesh.matrixWorld.elements;
+      const y = new Float64Array(position.count);
+      for (let i = 0; i < y.length; i++) y[i] = e[1]! * position.getX(i) + e[5]! * position.getY(i) + e[9]! * position.getZ(i) + e[13]!;
+      atBind.push({ mesh, y });
+    } else top = Math.max(top, new Box3().expandByObject(mesh, true).max.y);
+  });
+  const bindTop = Math.max(...atBind.map(({ y }) => y.reduce((a, b) => Math.max(a, b), -Infinity)));
+  for (const { mesh, y } of atBind)
+    for (let i = 0; i < y.length; i++) if (y[i]! >= bindTop - BIND_MARGIN) top = Math.max(top, mesh.getVertexPosition(i, vertex).applyMatrix4(mesh.matrixWorld).y);
+  return top;
+}
+const vertex = new Vector3();
+const skinning = new Matrix4();
+
+/** True when every bone is within NEAR_BIND of where the skeleton was bound (bone world · bone inverse ≈ I). */
+function nearBind(skeleton: SkinnedMesh['skeleton']): boolean {
+  return skeleton.bones.every((bone, i) => skinning.multiplyMatrices(bone.matrixWorld, skeleton.boneInverses[i]!).elements.every((v, k) => Math.abs(v - (k % 5 === 0 ? 1 : 0)) < NEAR_BIND));
 }
 
 function mouthOf(avatar: Avatar): { mouth?: { width: number; z: number } } {
