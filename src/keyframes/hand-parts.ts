@@ -3,7 +3,7 @@
 // the other hand touches. Metres, humanoid frame.
 import { rotate, type Quat } from '../kinematics/quat.ts';
 import { add, dot, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
-import { ancestry, forwardKinematics, isBelow, siteFrame, sitePosition, type Pose, type SkeletonSite } from '../kinematics/skeleton.ts';
+import { ancestry, forwardKinematicsInto, isBelow, siteFrame, sitePosition, type Pose, type SkeletonSite } from '../kinematics/skeleton.ts';
 import type { HandSide } from '../interpret/plan.ts';
 import type { Rig } from './rig.ts';
 
@@ -51,6 +51,8 @@ interface HandLayout {
   tips: { finger: 'thumb' | 'index' | 'middle' | 'ring' | 'pinky'; site: SkeletonSite; last: number }[];
   middleTip: SkeletonSite | undefined;
   forearmSkin: SkeletonSite | undefined;
+  /** The hand's pose in handParts, written over by each call (read only within it). */
+  pose: Pose;
 }
 
 const layouts = new WeakMap<Rig, Partial<Record<HandSide, HandLayout>>>();
@@ -80,6 +82,7 @@ function handLayout(rig: Rig, side: HandSide): HandLayout {
     tips,
     middleTip: rig.sites.get(`${side}_middle_distal_tip`),
     forearmSkin: rig.sites.get(`${side}_forearm_back`),
+    pose: { rotation: [], position: [] },
   };
   sides[side] = layout;
   return layout;
@@ -90,7 +93,7 @@ export function handParts(rig: Rig, side: HandSide, local: readonly Readonly<Qua
   const chain = rig.chains[side];
   const layout = handLayout(rig, side);
   const handOnly = rig.skeleton.joints.map((_, i) => (layout.below.has(i) ? local[i] : undefined));
-  const pose = forwardKinematics(rig.skeleton, handOnly, layout.placed);
+  const pose = forwardKinematicsInto(layout.pose, rig.skeleton, handOnly, layout.placed);
   const wristAt = pose.position[chain.wrist]!;
   const joint = (i: number) => pose.position[i]!;
   const from = (p: Vec3) => sub(p, wristAt);

@@ -50,16 +50,28 @@ export function jointRotation(row: ArrayLike<number>, offset: number, baps: Join
   const x = column.x < 0 ? 0 : (row[offset + column.x] ?? 0);
   // Shared and never written: most joints are at rest in most frames.
   if (y === 0 && z === 0 && x === 0) return IDENTITY;
+  // Read-only too, so the joint's last answer is given again for the same values.
+  let last = LAST.get(baps);
+  if (last && last.y === y && last.z === z && last.x === x) return last.q;
   // q = Rx · Rz · Ry, each turn multiplied in place onto the one answer array.
   const q: Quat = [0, 0, 0, 1];
   if (y !== 0) mulInto(q, axisAngleInto(TURN, AXES.y, sign.y * y * STEP), q);
   if (z !== 0) mulInto(q, axisAngleInto(TURN, AXES.z, sign.z * z * STEP), q);
   if (x !== 0) mulInto(q, axisAngleInto(TURN, AXES.x, sign.x * x * STEP), q);
+  if (!last) LAST.set(baps, (last = { x, y, z, q }));
+  last.x = x;
+  last.y = y;
+  last.z = z;
+  last.q = q;
   return q;
 }
 
 /** jointRotation's scratch for the turn about one axis. */
 const TURN: Quat = [0, 0, 0, 0];
+/** Each joint's last rotation from jointRotation and the BAP values it came from: a hand keeps its
+ * shape over most frames of a sign (over the dictionary, 4 in 5 turning joints are asked again with
+ * the values of their last call). */
+const LAST = new WeakMap<JointBaps, { x: number; y: number; z: number; q: Readonly<Quat> }>();
 
 /**
  * The BAP angles (radians, before the table's sign) that reproduce rotation q as Rx(a)·Rz(b)·Ry(c).

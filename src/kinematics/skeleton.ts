@@ -64,33 +64,48 @@ export function jointIndex(skeleton: Skeleton, name: HAnimJointName): number {
  */
 export function forwardKinematics(skeleton: Skeleton, local: readonly (Readonly<Quat> | undefined)[], only?: readonly number[]): Pose {
   const n = skeleton.joints.length;
-  const rotation: Quat[] = new Array(n);
-  const position: Vec3[] = new Array(n);
-  // `only` (from ancestry()): just those joints, the rest left unset, for a caller that reads a few.
-  const count = only ? only.length : n;
+  return forwardKinematicsInto({ rotation: new Array(n), position: new Array(n) }, skeleton, local, only);
+}
+
+/**
+ * forwardKinematics written into the arrays of `out` (index-aligned; an entry it lacks is made
+ * once), for a caller that poses the body on every frame and reads the pose only until the next.
+ * `only` (from ancestry()): just those joints are written, the rest left as they are.
+ */
+export function forwardKinematicsInto(out: Pose, skeleton: Skeleton, local: readonly (Readonly<Quat> | undefined)[], only?: readonly number[]): Pose {
+  const { rotation, position } = out;
+  const count = only ? only.length : skeleton.joints.length;
   for (let k = 0; k < count; k++) {
     const i = only ? only[k]! : k;
     const joint = skeleton.joints[i]!;
     const q = local[i] ?? IDENTITY;
     const c = joint.center;
+    const r = (rotation[i] ??= [0, 0, 0, 1]);
+    const at = (position[i] ??= [0, 0, 0]);
     if (joint.parent < 0) {
-      rotation[i] = [q[0], q[1], q[2], q[3]];
-      position[i] = [c[0], c[1], c[2]];
+      r[0] = q[0];
+      r[1] = q[1];
+      r[2] = q[2];
+      r[3] = q[3];
+      at[0] = c[0];
+      at[1] = c[1];
+      at[2] = c[2];
       continue;
     }
     const parentCenter = skeleton.joints[joint.parent]!.center;
     const parentRotation = rotation[joint.parent]!;
-    rotation[i] = mulInto([0, 0, 0, 0], parentRotation, q);
-    // parent position + parent rotation · (centre − parent centre), in one array.
-    const at: Vec3 = [c[0] - parentCenter[0], c[1] - parentCenter[1], c[2] - parentCenter[2]];
-    rotateInto(at, parentRotation, at);
     const from = position[joint.parent]!;
+    // parent position + parent rotation · (centre − parent centre), in place.
+    at[0] = c[0] - parentCenter[0];
+    at[1] = c[1] - parentCenter[1];
+    at[2] = c[2] - parentCenter[2];
+    rotateInto(at, parentRotation, at);
     at[0] += from[0];
     at[1] += from[1];
     at[2] += from[2];
-    position[i] = at;
+    mulInto(r, parentRotation, q);
   }
-  return { rotation, position };
+  return out;
 }
 
 /** A named joint's parent (an H-Anim table's, a profile's), null or undefined above the root. */
@@ -159,16 +174,18 @@ export function siteFrame(skeleton: Skeleton, pose: Pose, site: SkeletonSite): {
   const world = pose.rotation[j]!;
   const t = site.twist;
   if (!t) return { position: add(pose.position[j]!, rotate(world, sub(site.position, joint.center))), rotation: world };
-  const local = (i: number, parent: number) => (parent < 0 ? pose.rotation[i]! : mul(conjugate(pose.rotation[parent]!), pose.rotation[i]!));
-  const thetaJ = twistAngle(local(j, joint.parent), t.axis);
+  const thetaJ = twistAngle(localRotation(pose, j, joint.parent), t.axis);
   const skinJ = mul(world, axisAngle(t.axis, -t.undo * thetaJ));
   if (!t.helper) return { position: add(pose.position[j]!, rotate(skinJ, sub(site.position, joint.center))), rotation: skinJ };
   const h = t.helper;
-  const thetaC = h.child === undefined ? 0 : twistAngle(local(h.child, j), h.axis);
+  const thetaC = h.child === undefined ? 0 : twistAngle(localRotation(pose, h.child, j), h.axis);
   const skinH = mul(skinJ, axisAngle(h.axis, h.share * (thetaJ + thetaC)));
   const at = add(pose.position[j]!, rotate(skinJ, sub(h.center, joint.center)));
   return { position: add(at, rotate(skinH, sub(site.position, h.center))), rotation: skinH };
 }
+
+/** Joint i's rotation relative to its parent in a pose. */
+const localRotation = (pose: Pose, i: number, parent: number) => (parent < 0 ? pose.rotation[i]! : mul(conjugate(pose.rotation[parent]!), pose.rotation[i]!));
 
 /** Where a site is in a pose. */
 export function sitePosition(skeleton: Skeleton, pose: Pose, site: SkeletonSite): Vec3 {

@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { hypot } from '../../../src/kinematics/vec.ts';
 import { IDENTITY, axisAngle, mul, normalize, rotate, slerp, slerpArc, slerpAt, angleBetween, type Quat } from '../../../src/kinematics/quat.ts';
 import { JOINT_BAPS, jointRotation } from '../../../src/kinematics/bap-rotation.ts';
-import { ancestry, forwardKinematics } from '../../../src/kinematics/skeleton.ts';
+import { ancestry, forwardKinematics, forwardKinematicsInto, type Pose } from '../../../src/kinematics/skeleton.ts';
 import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
 import { BAP_COUNT } from '../../../src/mpeg4/clip.ts';
 
@@ -99,12 +99,25 @@ describe('jointRotation', () => {
     }
   });
 
-  it('a joint at rest is the shared identity; each turning joint gets its own array', () => {
-    const baps = JOINT_BAPS.get('r_elbow')!;
+  it('a joint at rest is the shared identity; asked again with the same values, a joint gets its last (read-only) answer, with others a new one', () => {
+    const elbow = JOINT_BAPS.get('r_elbow')!;
+    const wrist = JOINT_BAPS.get('r_wrist')!;
     const row = new Int32Array(BAP_COUNT);
-    expect(jointRotation(row, 0, baps)).toBe(IDENTITY);
-    row[baps.column.x] = 1000;
-    expect(jointRotation(row, 0, baps)).not.toBe(jointRotation(row, 0, baps));
+    expect(jointRotation(row, 0, elbow)).toBe(IDENTITY);
+    row[elbow.column.x] = 1000;
+    row[wrist.column.z] = 1000;
+    const first = jointRotation(row, 0, elbow);
+    expect(jointRotation(row, 0, wrist)).not.toEqual(first);
+    expect(jointRotation(row, 0, elbow)).toBe(first);
+    row[elbow.column.y] = -500;
+    const turned = jointRotation(row, 0, elbow);
+    expect(turned).not.toEqual(first);
+    expect(turned).toEqual(mul(axisAngle([1, 0, 0], elbow.sign.x * 1000 * 1e-5), mul(axisAngle([0, 1, 0], elbow.sign.y * -500 * 1e-5), IDENTITY)));
+    expect(jointRotation(row, 0, elbow)).toBe(turned);
+    row[elbow.column.y] = 0;
+    expect(jointRotation(row, 0, elbow)).toEqual(first);
+    row[elbow.column.x] = 2000;
+    expect(jointRotation(row, 0, elbow)).toEqual(mul(axisAngle([1, 0, 0], elbow.sign.x * 2000 * 1e-5), IDENTITY));
   });
 });
 
@@ -142,5 +155,20 @@ describe('forwardKinematics', () => {
     expect(part.position.filter(Boolean)).toHaveLength(only.length);
     expect(new Set(whole.position).size).toBe(skeleton.joints.length);
     expect(whole.position[0]).not.toBe(skeleton.joints[0]!.center);
+  });
+
+  it('forwardKinematicsInto writes the same pose into the arrays it is given, again and again', () => {
+    const out: Pose = { rotation: [], position: [] };
+    const whole = forwardKinematics(skeleton, local);
+    forwardKinematicsInto(out, skeleton, skeleton.joints.map(() => undefined));
+    const arrays = [...out.rotation, ...out.position];
+    expect(forwardKinematicsInto(out, skeleton, local)).toBe(out);
+    expect(out).toEqual(whole);
+    expect([...out.rotation, ...out.position].every((a, i) => a === arrays[i])).toBe(true);
+    const hand = ancestry(skeleton, [skeleton.joints.findIndex((j) => j.name === 'l_pinky3')]);
+    const other = local.map((q) => (q ? normalize([q[1], q[2], q[3], q[0]]) : q));
+    forwardKinematicsInto(out, skeleton, other, hand);
+    const moved = forwardKinematics(skeleton, other);
+    skeleton.joints.forEach((_, i) => expect(out.position[i]).toEqual((hand.includes(i) ? moved : whole).position[i]));
   });
 });
