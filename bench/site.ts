@@ -6,7 +6,9 @@
 // Prints numbers; asserts nothing. Usage: npm run bench:site [-- --runs=5 --dir=FOLDER --port=5196]
 // (--verbose lists each run's requests before the first draw: arrival ms after navigation, KB, path;
 // --first measures only the first view: bytes, the first draw and its phases; --floor also loads the
-// floor pages of bench/floor/ — a bare WebGL triangle, three.js's, a three.js skinned mesh — each run).
+// floor pages of bench/floor/ — a bare WebGL triangle, three.js's, a three.js skinned mesh — each run;
+// --frames measures the first view and the frames while signing only, no edits, no element;
+// --frames-min=N times at least N drawn frames (40); --trace=FILE keeps that trace).
 //
 // What is measured, and how:
 // - first avatar draw: the app's performance.mark('avatar-first-draw') (src/app/first-view.ts);
@@ -28,7 +30,11 @@
 //   when the app records its own split (window.__app.stats.frames) the share outside renderer.render
 //   is printed too. The same callbacks' main-thread CPU time (Chromium's trace: FireAnimationFrame's
 //   thread duration, for the callbacks that drew) is printed beside them: on a loaded machine the
-//   wall clock also counts the time the thread waited for a core.
+//   wall clock also counts the time the thread waited for a core. Of that CPU time, the app's part
+//   before renderer.render (playback.tick, wrapped with trace time stamps: posing the avatar, the
+//   camera, the page's per-frame updates); and after the callbacks, the page's own style, layout
+//   and paint in the same frame (what its DOM changes cost once the JS has run). The clip loops, and
+//   the trace runs until --frames-min frames were drawn (a loaded machine draws a few a second).
 import { execFileSync } from 'node:child_process';
 import { createServer, type Server } from 'node:http';
 import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
@@ -42,6 +48,12 @@ const RUNS = Number(args.get('runs') ?? 5);
 const PORT = Number(args.get('port') ?? 5196);
 /** --first: only the first view (bytes, first draw and its phases), no edits, frames or element. */
 const FIRST_ONLY = args.has('first');
+/** --frames: only the first view and the frames while signing (no edits timed, no element). */
+const FRAMES_ONLY = args.has('frames');
+/** --trace=FILE: the last run's devtools trace of the frames while signing is written there. */
+const TRACE = args.get('trace');
+/** Drawn frames timed at least (--frames-min=N). */
+const FRAMES_MIN = Number(args.get('frames-min') ?? 40);
 /** --floor: also the floor pages (bench/floor/floor.ts), each run beside the app's, same cold context. */
 const FLOOR = args.has('floor');
 const FLOOR_KINDS = { webgl: 'WebGL2 context, one flat triangle, no three.js', triangle: "three.js, the stage's renderer settings and lights, one lit triangle", skinned: 'the same, one skinned mesh (4,290 vertices, 70 bones)' } as const;
@@ -296,6 +308,14 @@ interface Run {
   /** The same frames' main-thread CPU ms (trace). */
   frameCpuP50: number;
   frameCpuP90: number;
+  /** Their part before renderer.render (playback.tick), main-thread CPU ms (trace). */
+  tickCpuP50: number | null;
+  tickCpuP90: number | null;
+  /** The page's style, layout and paint after those callbacks, main-thread CPU ms (trace). */
+  pageCpuP50: number;
+  pageCpuP90: number;
+  /** Callbacks that drew while traced. */
+  framesDrawn: number;
   appP50: number | null;
   appP90: number | null;
 }
@@ -395,26 +415,42 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
   if (args.has('verbose')) for (const s of before) console.log(`    ${(s.at - drawn.origin).toFixed(0).padStart(6)} ms ${(s.bytes / 1024).toFixed(1).padStart(8)} KB ${s.url}`);
   const edits: Record<string, number | null> = {};
   let frames: { all: number[]; app: number[] | null } = { all: [], app: null };
-  let cpuFrames: number[] = [];
+  let cpuFrames: ReturnType<typeof drawnFrameCpu> = { all: [], tick: [], page: [] };
   if (!FIRST_ONLY) {
     // The words' clip first: the edits replace it.
     await page.waitForFunction(() => document.body.dataset.clip !== undefined, null, { timeout: 60_000 });
     await page.waitForTimeout(500);
-    for (let n = 0; n < 3; n++) {
+    for (let n = 0; n < (FRAMES_ONLY ? 0 : 3); n++) {
       for (const [kind, set] of [['ui', 0], ['url', 1]] as const) {
         edits[`${kind} ${n + 1}`] = await timeChange(page, kind, TEXTS[set]![n]!);
         await page.waitForTimeout(300);
       }
     }
-    // Frames while signing three signs (about 4 s of clip; the first 2.5 s are timed).
+    // Frames while signing three signs (about 4 s of clip, looped): at least 2.5 s and FRAMES_MIN
+    // drawn frames are timed (a loaded machine draws a few frames a second), at most 60 s.
     await timeChange(page, 'ui', TEXTS[1]![2]!);
     await page.evaluate(() => {
+      const playback = (window as { __app?: { playback: { loop: boolean; tick(now: number): void } } }).__app?.playback;
+      if (playback) playback.loop = true;
+      // The app's part of each frame before renderer.render (player.ts: playback.tick poses the
+      // avatar and updates the page), marked in the trace for its CPU time.
+      if (playback && !Object.hasOwn(playback, 'tick')) {
+        const tick = playback.tick.bind(playback);
+        playback.tick = (now) => {
+          console.timeStamp('bench:tick');
+          tick(now);
+          console.timeStamp('bench:ticked');
+        };
+      }
       window.__bench.frames = [];
       (window as { __app?: { stats: { frames?: { reset(): void } } } }).__app?.stats.frames?.reset();
     });
     await browser.startTracing(page, { categories: ['devtools.timeline'] });
     await page.waitForTimeout(2500);
-    cpuFrames = drawnFrameCpu(await browser.stopTracing());
+    await page.waitForFunction((n) => window.__bench.frames.length >= n, FRAMES_MIN, { timeout: 60_000 }).catch(() => undefined);
+    const trace = await browser.stopTracing();
+    if (TRACE) writeFileSync(TRACE, trace);
+    cpuFrames = drawnFrameCpu(trace);
     frames = await page.evaluate(() => {
       const split = (window as { __app?: { stats: { frames?: { outsideRender(): number[] } } } }).__app?.stats.frames;
       return { all: window.__bench.frames, app: split ? split.outsideRender() : null };
@@ -434,22 +470,58 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
     edits,
     frameP50: pct(frames.all, 50),
     frameP90: pct(frames.all, 90),
-    frameCpuP50: pct(cpuFrames, 50),
-    frameCpuP90: pct(cpuFrames, 90),
+    frameCpuP50: pct(cpuFrames.all, 50),
+    frameCpuP90: pct(cpuFrames.all, 90),
+    tickCpuP50: cpuFrames.tick.length ? pct(cpuFrames.tick, 50) : null,
+    tickCpuP90: cpuFrames.tick.length ? pct(cpuFrames.tick, 90) : null,
+    pageCpuP50: pct(cpuFrames.page, 50),
+    pageCpuP90: pct(cpuFrames.page, 90),
+    framesDrawn: cpuFrames.all.length,
     appP50: frames.app ? pct(frames.app, 50) : null,
     appP90: frames.app ? pct(frames.app, 90) : null,
   };
 }
 
-/** Main-thread CPU ms of each animation-frame callback that drew (the probes' 'bench:drew' time stamp
- * inside it), from a devtools.timeline trace: FireAnimationFrame's tdur (µs). */
-function drawnFrameCpu(trace: Buffer): number[] {
-  const events = (JSON.parse(trace.toString()) as { traceEvents: { name: string; ph: string; ts: number; dur?: number; tdur?: number; tid: number; args?: { data?: { message?: string } } }[] }).traceEvents;
-  const marks = events.filter((e) => e.name === 'TimeStamp' && e.args?.data?.message === 'bench:drew');
-  return events
-    .filter((e) => e.name === 'FireAnimationFrame' && e.ph === 'X' && e.tdur !== undefined && marks.some((m) => m.tid === e.tid && m.ts >= e.ts && m.ts <= e.ts + e.dur!))
-    .map((e) => e.tdur! / 1000);
+/** Per animation-frame callback that drew (the probes' 'bench:drew' time stamp inside it), from a
+ * devtools.timeline trace, main-thread CPU ms: the whole callback (FireAnimationFrame's tdur); the
+ * app's part before renderer.render (thread time between the 'bench:tick' and 'bench:ticked' stamps
+ * around playback.tick); and the rendering of the page that follows the callback in the same frame
+ * (style, layout, paint: what the frame's DOM changes cost after the JS). */
+function drawnFrameCpu(trace: Buffer): { all: number[]; tick: number[]; page: number[] } {
+  type Event = { name: string; ph: string; ts: number; dur?: number; tts?: number; tdur?: number; tid: number; args?: { data?: { message?: string } } };
+  const events = (JSON.parse(trace.toString()) as { traceEvents: Event[] }).traceEvents;
+  const stamps = (message: string) => events.filter((e) => e.name === 'TimeStamp' && e.args?.data?.message === message);
+  const [drew, ticks, ticked] = [stamps('bench:drew'), stamps('bench:tick'), stamps('bench:ticked')];
+  const inside = (marks: Event[], f: Event) => marks.find((m) => m.tid === f.tid && m.ts >= f.ts && m.ts <= f.ts + f.dur!);
+  const callbacks = events.filter((e) => e.name === 'FireAnimationFrame' && e.ph === 'X' && e.tdur !== undefined);
+  const timeline = events.filter((e) => e.ph === 'X' && (e.name === 'FireAnimationFrame' || PAGE_RENDERING.has(e.name))).sort((a, b) => a.ts - b.ts);
+  const out = { all: [] as number[], tick: [] as number[], page: [] as number[] };
+  for (const f of callbacks) {
+    if (!inside(drew, f)) continue;
+    out.all.push(f.tdur! / 1000);
+    const [from, to] = [inside(ticks, f), inside(ticked, f)];
+    if (from?.tts !== undefined && to?.tts !== undefined) out.tick.push((to.tts - from.tts) / 1000);
+    // After the callbacks (another may follow in the same frame), up to the frame's last step,
+    // Layerize; events nested in one counted (Paint in Paint) are not counted again.
+    let page = 0;
+    let covered = f.ts + f.dur!;
+    for (const e of timeline) {
+      if (e.tid !== f.tid || e.ts < covered) continue;
+      if (e.name === 'FireAnimationFrame') {
+        if (page > 0) break;
+        covered = e.ts + e.dur!;
+        continue;
+      }
+      page += (e.tdur ?? 0) / 1000;
+      covered = e.ts + e.dur!;
+      if (e.name === 'Layerize') break;
+    }
+    out.page.push(page);
+  }
+  return out;
 }
+/** The trace events of the page's own rendering after the frame's callbacks. */
+const PAGE_RENDERING = new Set(['UpdateLayoutTree', 'Layout', 'PrePaint', 'Paint', 'Layerize']);
 
 /** One cold load of a floor page: ms to its first-draw mark, and the CPU ms until then. */
 async function runFloor(browser: Browser, url: string): Promise<{ drawMs: number; cpu: number | null }> {
@@ -510,7 +582,7 @@ async function main() {
   try {
     for (let i = 0; i < RUNS; i++) {
       runs.push(await runApp(browser, base, log));
-      if (existsSync(page) && !FIRST_ONLY) element.push(await runElement(browser, base));
+      if (existsSync(page) && !FIRST_ONLY && !FRAMES_ONLY) element.push(await runElement(browser, base));
       if (FLOOR) for (const kind of Object.keys(FLOOR_KINDS)) floor[kind]!.push(await runFloor(browser, `${base}/floor/?kind=${kind}`));
     }
   } finally {
@@ -550,8 +622,10 @@ async function main() {
     console.log(`    ${kind}: engine requests / ms request→answer / of which in the Worker / outside the engine  ${rows.map((r, i) => `${i + 1}: ${part(r, 'requests', '')} / ${part(r, 'engineMs', '')} / ${part(r, 'workerMs', '')} / ${part(r, 'restMs', '')}`).join(' · ')}`);
   }
   console.log(`  JS per rendered frame while signing (rAF callback incl. WebGL calls) p50 ${fmt(col('frameP50'), 2, ' ms')} · p90 ${fmt(col('frameP90'), 2, ' ms')}`);
-  console.log(`    the same callbacks' main-thread CPU time (trace) p50 ${fmt(col('frameCpuP50'), 2, ' ms')} · p90 ${fmt(col('frameCpuP90'), 2, ' ms')}`);
-  if (runs.every((r) => r.appP50 !== null)) console.log(`    of which outside renderer.render (app's own split) p50 ${fmt(col('appP50'), 2, ' ms')} · p90 ${fmt(col('appP90'), 2, ' ms')}`);
+  console.log(`    the same callbacks' main-thread CPU time (trace) p50 ${fmt(col('frameCpuP50'), 2, ' ms')} · p90 ${fmt(col('frameCpuP90'), 2, ' ms')} · ${fmt(col('framesDrawn'))} frames drawn`);
+  if (runs.every((r) => r.tickCpuP50 !== null)) console.log(`      of which outside renderer.render (playback.tick: posing, camera, the page's per-frame updates) p50 ${fmt(col('tickCpuP50'), 2, ' ms')} · p90 ${fmt(col('tickCpuP90'), 2, ' ms')}`);
+  console.log(`    then the page's style, layout and paint in the same frames, main-thread CPU (trace) p50 ${fmt(col('pageCpuP50'), 2, ' ms')} · p90 ${fmt(col('pageCpuP90'), 2, ' ms')}`);
+  if (runs.every((r) => r.appP50 !== null)) console.log(`    outside renderer.render, wall clock (app's own split) p50 ${fmt(col('appP50'), 2, ' ms')} · p90 ${fmt(col('appP90'), 2, ' ms')}`);
 }
 
 await main();

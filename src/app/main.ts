@@ -41,7 +41,7 @@ if (start.notation !== undefined) boxes.notation.value = start.notation;
 
 const view = emptyView();
 const signs = signList($('signs'));
-const plots = plotPanel({ canvas: $('plot'), params: $('plot-params'), legend: $('plot-legend') }, () => playback.frame);
+const plots = plotPanel({ canvas: $('plot'), params: $('plot-params'), legend: $('plot-legend'), playhead: $('plot-playhead') }, () => playback.frame);
 const player = setupPlayer(
   document,
   { play: $('play'), replay: $('replay'), stepBack: $('step-back'), stepForward: $('step-forward'), loop: $('loop'), speed: $('speed'), timeline: $('timeline'), marks: $('timeline-marks'), time: $('time'), playerStatus },

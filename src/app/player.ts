@@ -30,11 +30,10 @@ export function setupPlayer(doc: Document, el: TransportElements, view: View, gl
       stage?.follow(clip, frame);
       stage?.invalidate();
     }
-    const sign = playback.sign;
-    transport.showFrame(frame, clip, sign, sign >= 0 ? glossOf(sign) : '');
-    onFrame(frame, sign, playback.playing);
+    transport.showFrame();
+    onFrame(frame, playback.sign, playback.playing);
   });
-  const transport = setupTransport(doc, el, playback);
+  const transport = setupTransport(doc, el, playback, glossOf);
 
   doc.addEventListener('visibilitychange', () => {
     if (!doc.hidden) view.stage?.invalidate();
@@ -59,7 +58,7 @@ export function setupPlayer(doc: Document, el: TransportElements, view: View, gl
     stats,
     load(clip, play) {
       view.avatar?.reset();
-      transport.renderTimeline(clip, glossOf);
+      transport.renderTimeline(clip);
       playback.load(clip, play);
       transport.updatePlayButton();
       // The new clip's first frame, without waiting for the next animation frame.

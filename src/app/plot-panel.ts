@@ -1,7 +1,7 @@
 // The curves panel: the parameters the clip drives offered in a picker (the viewer's picks kept
 // across clips; at first the right elbow and shoulder), their curves drawn once per clip or pick
-// on an off-screen canvas, and per frame only that copied under the playhead (plots.ts draws, loaded
-// with the first clip).
+// (plots.ts draws, loaded with the first clip), and the playhead an element over the canvas that
+// each frame on screen only moves by a transform: nothing is drawn, laid out or painted again.
 import type { FbaClip } from '../mpeg4/clip.ts';
 import { later } from './later.ts';
 
@@ -9,6 +9,8 @@ export interface PlotElements {
   canvas: HTMLCanvasElement;
   params: HTMLSelectElement;
   legend: HTMLUListElement;
+  /** Over the canvas, as wide as its curves' box: its left edge is the playhead. */
+  playhead: HTMLElement;
 }
 
 export interface PlotPanel {
@@ -28,18 +30,43 @@ export function picks(options: readonly { id: string; label: string }[], before:
   return (kept.length > 0 ? kept : options.filter((o) => FIRST_PICKS.test(o.label))).map((o) => o.id);
 }
 
+/** The playhead's transform at `frame` of `frameCount`: across its own width, the curves' box. */
+export function playheadTransform(frame: number, frameCount: number): string {
+  return `translateX(${(frameCount < 2 ? 0 : (100 * frame) / (frameCount - 1)).toFixed(3)}%)`;
+}
+
 /** `frame()` is the frame the player shows. */
 export function plotPanel(el: PlotElements, frame: () => number): PlotPanel {
-  const base = document.createElement('canvas');
   let plots: Awaited<ReturnType<typeof later.plots>> | undefined;
   let clip: FbaClip | null = null;
+  let frameCount = 0;
+  let transform = '';
+  // Off screen (the panel is below the player on most screens) the playhead is not moved; it is
+  // put where the frame is when it comes into view. The observer tells without reading layout.
+  let onScreen = false;
+  let at = 0;
+  new IntersectionObserver((entries) => {
+    onScreen = entries.at(-1)?.isIntersecting ?? false;
+    if (onScreen) playhead(at);
+  }).observe(el.canvas);
+
+  function playhead(shown: number) {
+    at = shown;
+    if (!onScreen) return;
+    const next = playheadTransform(shown, frameCount);
+    if (next !== transform) el.playhead.style.transform = transform = next;
+  }
 
   function redraw() {
     if (!plots) return;
-    base.width = el.canvas.width;
-    base.height = el.canvas.height;
-    const series = plots.drawPlot(base, clip, [...el.params.selectedOptions].map((o) => o.value));
-    plots.drawPlayhead(el.canvas, base, clip?.frameCount ?? 0, frame());
+    const series = plots.drawPlot(el.canvas, clip, [...el.params.selectedOptions].map((o) => o.value));
+    // The playhead's box in % of the canvas, which CSS scales to the panel's width.
+    const { width, height } = el.canvas;
+    const box = plots.plotArea(width, height);
+    Object.assign(el.playhead.style, { left: `${(100 * box.left) / width}%`, width: `${(100 * (box.right - box.left)) / width}%`, top: `${(100 * box.top) / height}%`, height: `${(100 * (box.bottom - box.top)) / height}%` });
+    frameCount = clip?.frameCount ?? 0;
+    el.playhead.hidden = frameCount < 2;
+    playhead(frame());
     el.legend.replaceChildren(
       ...series.map((s) => {
         const li = document.createElement('li');
@@ -64,8 +91,8 @@ export function plotPanel(el: PlotElements, frame: () => number): PlotPanel {
       el.params.replaceChildren(...options.map((o) => new Option(o.label, o.id, false, picked.has(o.id))));
       redraw();
     },
-    playhead(at) {
-      plots?.drawPlayhead(el.canvas, base, clip?.frameCount ?? 0, at);
+    playhead(frame) {
+      if (plots) playhead(frame);
     },
   };
 }

@@ -1,5 +1,5 @@
-// BAP and FAP curves of the current clip over time, for the parameters the user picks, with the
-// playhead and the sign spans. BAP angles are drawn in degrees (1e-5 rad in the clip), BAP
+// BAP and FAP curves of the current clip over time, for the parameters the user picks, and the
+// sign spans (the playhead is an element over the canvas: plot-panel.ts). BAP angles are drawn in degrees (1e-5 rad in the clip), BAP
 // translations in mm, FAPs in their FAPU units as stored.
 import { BAPS } from '../../tables/bap.ts';
 import { FAPS } from '../../tables/fap.ts';
@@ -11,6 +11,12 @@ const RIGHT = 8;
 const TOP = 8;
 const BOTTOM = 22;
 const COLORS = ['#0b5cad', '#b3261e', '#1b7a3a', '#8a4baf', '#9a5b00', '#006b75', '#c2185b', '#3f51b5'];
+
+/** Where the curves are drawn in a canvas of that size (px): the playhead spans the same box.
+ * Example: plotArea(720, 200) → { left: 48, right: 712, top: 8, bottom: 178 } */
+export function plotArea(width: number, height: number): { left: number; right: number; top: number; bottom: number } {
+  return { left: LEFT, right: width - RIGHT, top: TOP, bottom: height - BOTTOM };
+}
 
 export interface Series {
   /** 'bap:12' or 'fap:31'. */
@@ -48,10 +54,7 @@ export function drawPlot(canvas: HTMLCanvasElement, clip: FbaClip | null, ids: r
   ctx.fillStyle = '#ffffff';
   ctx.fillRect(0, 0, w, h);
   if (!clip || clip.frameCount < 2) return [];
-  const left = LEFT;
-  const right = w - RIGHT;
-  const top = TOP;
-  const bottom = h - BOTTOM;
+  const { left, right, top, bottom } = plotArea(w, h);
   const n = clip.frameCount;
   const x = (f: number) => left + ((right - left) * f) / (n - 1);
   // Sign spans as light bands, so curves read against the signs they belong to.
@@ -108,19 +111,4 @@ export function drawPlot(canvas: HTMLCanvasElement, clip: FbaClip | null, ids: r
     ctx.stroke();
   }
   return series;
-}
-
-/** Copies the drawn plot and puts the playhead over it: per frame, no curve is redrawn. */
-export function drawPlayhead(target: HTMLCanvasElement, base: HTMLCanvasElement, frameCount: number, frame: number): void {
-  const ctx = target.getContext('2d');
-  if (!ctx) return;
-  ctx.drawImage(base, 0, 0);
-  if (frameCount < 2) return;
-  const x = LEFT + ((target.width - RIGHT - LEFT) * frame) / (frameCount - 1);
-  ctx.strokeStyle = '#c25400';
-  ctx.lineWidth = 2;
-  ctx.beginPath();
-  ctx.moveTo(x, TOP);
-  ctx.lineTo(x, target.height - BOTTOM);
-  ctx.stroke();
 }

@@ -44,6 +44,13 @@ export interface SignList {
 
 export function signList(list: HTMLOListElement): SignList {
   const highlight = new Highlight();
+  let highlighted: Element | undefined;
+  /** After the frame is drawn, when the page's layout is there to read (reading it in the frame,
+   * just after the highlight moved, would make the browser lay the page out for it). */
+  const scrollTo = (item: Element) =>
+    setTimeout(() => {
+      if (item === highlighted && list.scrollHeight > list.clientHeight) item.scrollIntoView({ block: 'nearest' });
+    });
   return {
     render: (signs, picture, current) =>
       renderInChunks(
@@ -65,13 +72,13 @@ export function signList(list: HTMLOListElement): SignList {
       ),
     show(sign, playing) {
       if (!highlight.moveTo(sign)) return;
-      list.querySelector('li.current')?.classList.remove('current');
-      list.querySelector('li[aria-current]')?.removeAttribute('aria-current');
-      const item = sign >= 0 ? list.children[sign] : undefined;
-      if (!item) return;
-      item.classList.add('current');
-      item.setAttribute('aria-current', 'step');
-      if (playing && list.scrollHeight > list.clientHeight) (item as HTMLElement).scrollIntoView({ block: 'nearest' });
+      highlighted?.classList.remove('current');
+      highlighted?.removeAttribute('aria-current');
+      highlighted = sign >= 0 ? list.children[sign] : undefined;
+      if (!highlighted) return;
+      highlighted.classList.add('current');
+      highlighted.setAttribute('aria-current', 'step');
+      if (playing) scrollTo(highlighted);
     },
     forget: () => highlight.forget(),
   };

@@ -1,18 +1,28 @@
 // The player's controls: play/pause, replay, steps, loop, speed and the timeline with one mark per
 // sign, and what they say (the time label, the timeline's spoken value, the player status on play,
 // pause and end). The words are plain functions (tests/unit/app/transport.test.ts); setupTransport
-// only wires them to the page's elements.
+// only wires them to the page's elements. While the clip plays, the page is written only where
+// what a person sees or hears changes: the time label to a tenth of a second, the timeline's
+// spoken value when the sign changes; paused, both give the exact frame (tests/e2e/frame-writes.spec.ts).
 import type { FbaClip } from '../mpeg4/clip.ts';
 import type { Playback, PlaybackDetail } from '../player/playback.ts';
 
-/** Example: timeText(50, 100, 25) → '2.00 s · frame 51/100'. */
-export function timeText(frame: number, frameCount: number, frameRate: number): string {
-  return `${(frame / frameRate).toFixed(2)} s · frame ${frame + 1}/${frameCount}`;
+/** The time label: paused, the exact frame; playing, the seconds to a tenth (the frame number
+ * would change 25 times a second, too fast to read). Examples: timeText(50, 100, 25) →
+ * '2.00 s · frame 51/100'; timeText(50, 100, 25, true) → '2.0 s'. */
+export function timeText(frame: number, frameCount: number, frameRate: number, playing = false): string {
+  const seconds = frame / frameRate;
+  return playing ? `${seconds.toFixed(1)} s` : `${seconds.toFixed(2)} s · frame ${frame + 1}/${frameCount}`;
 }
 
-/** The timeline's aria-valuetext: the frame, and the sign it falls in when there is one. */
-export function timelineValueText(frame: number, frameCount: number, sign: number, gloss: string): string {
-  return `frame ${frame + 1} of ${frameCount}${gloss ? `, sign ${sign + 1}: ${gloss}` : ''}`;
+/** The timeline's aria-valuetext: paused, the frame and the sign it falls in when there is one;
+ * playing, only the sign, so that a screen reader on the slider is not handed a new value 25 times
+ * a second. Examples: timelineValueText(9, 40, 1, 'NAME') → 'frame 10 of 40, sign 2: NAME';
+ * timelineValueText(9, 40, 1, 'NAME', true) → 'playing, sign 2: NAME'. */
+export function timelineValueText(frame: number, frameCount: number, sign: number, gloss: string, playing = false): string {
+  const inSign = gloss ? `sign ${sign + 1}: ${gloss}` : '';
+  if (playing) return inSign ? `playing, ${inSign}` : 'playing';
+  return `frame ${frame + 1} of ${frameCount}${inSign ? `, ${inSign}` : ''}`;
 }
 
 /** The player status when playback starts, pauses or ends. */
@@ -47,13 +57,29 @@ export interface TransportElements {
 export interface Transport {
   /** The play button says Play or Pause as playback is. */
   updatePlayButton(): void;
-  /** The timeline's range and marks for a new clip; `glossOf(sign)` names each mark. */
-  renderTimeline(clip: FbaClip | null, glossOf: (sign: number) => string): void;
-  /** The timeline, its spoken value and the time label at a frame. */
-  showFrame(frame: number, clip: FbaClip | null, sign: number, gloss: string): void;
+  /** The timeline's range and marks for a new clip. */
+  renderTimeline(clip: FbaClip | null): void;
+  /** The timeline, its spoken value and the time label at the playback's frame, each written only
+   * when it changes. */
+  showFrame(): void;
 }
 
-export function setupTransport(doc: Document, el: TransportElements, playback: Playback): Transport {
+/** `glossOf(sign)` names the signs: the timeline's marks and its spoken value. */
+export function setupTransport(doc: Document, el: TransportElements, playback: Playback, glossOf: (sign: number) => string): Transport {
+  // Each is written only when it differs from what the page has. The label is one text node whose
+  // data changes (no node made per write).
+  const label = doc.createTextNode(el.time.textContent ?? '');
+  el.time.replaceChildren(label);
+  const showFrame = () => {
+    const { frame, clip, sign, playing } = playback;
+    const count = clip?.frameCount ?? 0;
+    const value = String(frame);
+    if (value !== el.timeline.value) el.timeline.value = value;
+    const valueText = timelineValueText(frame, count, sign, sign >= 0 ? glossOf(sign) : '', playing);
+    if (valueText !== el.timeline.getAttribute('aria-valuetext')) el.timeline.setAttribute('aria-valuetext', valueText);
+    const time = timeText(frame, count, clip?.frameRate ?? 25, playing);
+    if (time !== label.data) label.data = time;
+  };
   const updatePlayButton = () => {
     el.play.textContent = playback.playing ? 'Pause' : 'Play';
     el.play.setAttribute('aria-label', playback.playing ? 'Pause' : 'Play');
@@ -72,10 +98,11 @@ export function setupTransport(doc: Document, el: TransportElements, playback: P
     doc.addEventListener(type, (e) => {
       updatePlayButton();
       el.playerStatus.textContent = playbackStatus(type, (e as CustomEvent<PlaybackDetail>).detail.frame);
+      showFrame(); // the words for playing, or the exact frame
     });
   return {
     updatePlayButton,
-    renderTimeline(clip, glossOf) {
+    renderTimeline(clip) {
       const count = clip?.frameCount ?? 0;
       el.timeline.max = String(Math.max(0, count - 1));
       el.timeline.disabled = count === 0;
@@ -93,11 +120,6 @@ export function setupTransport(doc: Document, el: TransportElements, playback: P
         }),
       );
     },
-    showFrame(frame, clip, sign, gloss) {
-      const count = clip?.frameCount ?? 0;
-      el.timeline.value = String(frame);
-      el.timeline.setAttribute('aria-valuetext', timelineValueText(frame, count, sign, gloss));
-      el.time.textContent = timeText(frame, count, clip?.frameRate ?? 25);
-    },
+    showFrame,
   };
 }

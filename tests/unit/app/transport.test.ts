@@ -8,9 +8,20 @@ describe('transport words', () => {
     expect(timeText(0, 0, 25)).toBe('0.00 s · frame 1/0');
     expect(timeText(30, 61, 30)).toBe('1.00 s · frame 31/61');
   });
+  it('while playing, the time label gives tenths of a second: it changes 10 times a second, not with every frame', () => {
+    expect(timeText(50, 100, 25, true)).toBe('2.0 s');
+    // 2 s at 25 frames/s: 0.0 … 2.0 s, 20 changes in 50 frames.
+    const shown = Array.from({ length: 50 }, (_, f) => timeText(f, 100, 25, true));
+    expect(shown.filter((t, f) => f > 0 && t !== shown[f - 1]).length).toBe(20);
+  });
   it('the timeline names the sign only when the frame falls in one', () => {
     expect(timelineValueText(9, 40, 1, 'NAME')).toBe('frame 10 of 40, sign 2: NAME');
     expect(timelineValueText(9, 40, -1, '')).toBe('frame 10 of 40');
+  });
+  it('while playing, the timeline says the sign, not the frame: its value changes with the sign', () => {
+    expect(timelineValueText(9, 40, 1, 'NAME', true)).toBe('playing, sign 2: NAME');
+    expect(timelineValueText(12, 40, 1, 'NAME', true)).toBe('playing, sign 2: NAME');
+    expect(timelineValueText(9, 40, -1, '', true)).toBe('playing');
   });
   it('the player status on play, pause and end', () => {
     expect(playbackStatus('play', 3)).toBe('Playing.');
