@@ -1,6 +1,6 @@
 // The three.js stage: renderer, lights, camera with orbit/zoom/pan and presets, and the avatar.
 // It renders on demand (a pose or camera change marks it dirty) and never while the tab is hidden.
-import { Box3, Color, DirectionalLight, HemisphereLight, Matrix4, PerspectiveCamera, Raycaster, Scene, SRGBColorSpace, Vector2, Vector3, WebGLRenderer, type Material, type Mesh, type Object3D, type SkinnedMesh } from 'three';
+import { Box3, Color, DirectionalLight, HemisphereLight, InterleavedBuffer, InterleavedBufferAttribute, Matrix4, PerspectiveCamera, Raycaster, Scene, SRGBColorSpace, Vector2, Vector3, WebGLRenderer, type BufferAttribute, type Material, type Mesh, type Object3D, type SkinnedMesh } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Avatar } from '../avatar/binding.ts';
 import type { FbaClip } from '../mpeg4/clip.ts';
@@ -161,6 +161,7 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
         // The skinned mesh moves far from its rest bounds while signing: never cull it.
         avatar.scene.traverse((o) => (o.frustumCulled = false));
         oneProgramPerMaterial(avatar.scene);
+        fewerPrograms(avatar.scene); // after: a material's copy has no defaultAttributeValues
         scene.add(avatar.scene);
         avatar.scene.updateMatrixWorld(true); // now under this scene, which no longer does it per draw
         rest = restLandmarks(avatar);
@@ -198,6 +199,7 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       performance.mark('stage:compile');
       const compiled = () => void performance.mark('stage:compiled');
       oneProgramPerMaterial(next.scene); // the materials it will be drawn with
+      fewerPrograms(next.scene);
       // Without the extension compileAsync only polls the programs on timers: compile in order now.
       if (!renderer.extensions.has('KHR_parallel_shader_compile')) return Promise.resolve(renderer.compile(next.scene, camera, scene)).then(compiled);
       return renderer.compileAsync(next.scene, camera, scene).then(compiled);
@@ -219,6 +221,43 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       renderer.dispose();
     },
   };
+}
+
+/** The white three draws a mesh's vertex colors with where its geometry has none (a vertex
+ * attribute's constant value when no buffer feeds it). */
+const NO_VERTEX_COLOR = [1, 1, 1];
+
+/**
+ * Lets the meshes that differ only in whether they have vertex colors share one shader program:
+ * three makes one program for the meshes with RGBA vertex colors (glTF COLOR_0: ada's skin and
+ * eyes), one for those with none (clothes, teeth, brows…) and more per morph and side, and each
+ * is linked before the first draw (SwiftShader here: tens of ms each) and switched to at every draw.
+ * A mesh without vertex colors is drawn with vertex colors that are white (its material's
+ * defaultAttributeValues: the attribute's constant value, 1 × the material's colour is the colour);
+ * RGBA colors whose alpha is 1 everywhere are read as RGB (the same bytes, every 4th skipped). The
+ * picture is the same to the bit; ada's first draw links 2 programs instead of 3, 4 instead of 6
+ * once the face morphs are in (double-sided hair and lashes keep theirs). Idempotent.
+ */
+function fewerPrograms(root: Object3D): void {
+  root.traverse((o) => {
+    const mesh = o as Mesh;
+    if (!mesh.isMesh || Array.isArray(mesh.material)) return;
+    const geometry = mesh.geometry;
+    const color = geometry.attributes.color;
+    const material = mesh.material as Material & { vertexColors: boolean; defaultAttributeValues?: Record<string, number[]> };
+    if (!color) {
+      material.vertexColors = true;
+      material.defaultAttributeValues = { ...material.defaultAttributeValues, color: NO_VERTEX_COLOR };
+    } else if (color.itemSize === 4 && !(color instanceof InterleavedBufferAttribute) && material.vertexColors && opaqueEverywhere(color)) {
+      geometry.setAttribute('color', new InterleavedBufferAttribute(new InterleavedBuffer(color.array, 4), 3, 0, color.normalized));
+    }
+  });
+}
+
+/** True when every alpha (4th component) of the colors is 1. */
+function opaqueEverywhere(color: BufferAttribute): boolean {
+  for (let i = 0; i < color.count; i++) if (color.getW(i) !== 1) return false;
+  return true;
 }
 
 /** Gives each mesh a material no mesh of another shader variant shares. glTF files share a material

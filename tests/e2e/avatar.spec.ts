@@ -47,3 +47,42 @@ for (const avatar of ['ada', 'ben']) {
     await canvas(page).screenshot({ path: `test-results/screens/avatar-${avatar}-arm-raised.png` });
   });
 }
+
+// The stage (src/player/stage.ts fewerPrograms): meshes that differ only in having vertex colors or
+// not share a shader program, so the first draw links one program per side (ada's and ben's hair and
+// lashes are double-sided) and the face morphs add one per side more; each frame switches program
+// as often. Without the sharing: 3 at the first draw, 6 with the morphs.
+for (const avatar of ['ada', 'ben']) {
+  test(`${avatar}: the app's stage links 2 programs for the first draw, 4 with the face morphs`, async ({ page }) => {
+    await page.addInitScript((name) => {
+      localStorage.setItem('signwriting-avatar:avatar', name);
+      const seen = ((window as unknown as { __programs: { linked: number; atFirstDraw: number; used: number } }).__programs = { linked: 0, atFirstDraw: -1, used: 0 });
+      const gl = WebGL2RenderingContext.prototype;
+      const link = gl.linkProgram;
+      const use = gl.useProgram;
+      gl.linkProgram = function (program) {
+        seen.linked++;
+        return link.call(this, program);
+      };
+      gl.useProgram = function (program) {
+        seen.used++;
+        return use.call(this, program);
+      };
+      new PerformanceObserver((list) => {
+        if (list.getEntries().some((e) => e.name === 'avatar-first-draw')) seen.atFirstDraw = seen.linked;
+      }).observe({ entryTypes: ['mark'] });
+    }, avatar);
+    await page.goto('/');
+    await page.waitForFunction(() => document.body.dataset.avatarMorphs !== undefined, null, { timeout: 60_000 });
+    const programs = await page.evaluate(async () => {
+      const seen = (window as unknown as { __programs: { linked: number; atFirstDraw: number; used: number } }).__programs;
+      const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      await frame();
+      const before = seen.used;
+      document.querySelector<HTMLButtonElement>('[data-camera="face"]')!.click(); // one more draw, the face morphs in
+      await frame();
+      return { atFirstDraw: seen.atFirstDraw, linked: seen.linked, perFrame: seen.used - before };
+    });
+    expect(programs).toEqual({ atFirstDraw: 2, linked: 4, perFrame: 4 });
+  });
+}
