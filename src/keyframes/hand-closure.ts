@@ -7,13 +7,14 @@
 // 3. where a shape puts the thumb tip on a finger tip (CIRCLE, O, F, baby O …), a few steps of
 //    coordinate descent on the thumb (and the touched finger's two proximal joints) close the ring,
 //    within anatomical ranges.
-// Solved once per shape, side and skeleton.
+// Solved once per shape, side and skeleton, at once or in steps (fitSteps: the Worker fits shapes in
+// its idle time, src/engine/warm-up.ts).
 import { FINGERS } from '../../tables/handshapes.ts';
 import { HANDSHAPE_SLOTS, handshapeBapIds, handshapeOf, handshapeValues, type HandSide, type HandshapePose, type HandshapeSlot } from '../interpret/handshape.ts';
 import type { Finger, ThumbState } from '../../tables/handshapes.ts';
 import { JOINT_BAPS, jointRotation } from '../kinematics/bap-rotation.ts';
 import { add, distance, dot, scale, sub, unit, type Vec3 } from '../kinematics/vec.ts';
-import { ancestry, forwardKinematics, sitePosition, type Skeleton } from '../kinematics/skeleton.ts';
+import { ancestry, forwardKinematics, sitePosition, type Skeleton, type SkeletonSite } from '../kinematics/skeleton.ts';
 
 const DEG = Math.PI / 180 / 1e-5; // degrees → BAP units
 /** Free slots and their ranges in degrees: thumb opposition and the touched finger's knuckle. */
@@ -33,39 +34,54 @@ const CALIBRATION_RANGE = 40;
 
 const slot = (name: HandshapeSlot) => HANDSHAPE_SLOTS.indexOf(name);
 
-/** Forward kinematics of one hand from handshape values (HANDSHAPE_SLOTS order), the arm at rest. */
+/** One hand of a skeleton, the arm at rest: its joints and sites by name, and `reading(joints, sites)`,
+ * a forward kinematics from handshape values (HANDSHAPE_SLOTS order) that poses only what those
+ * joints and sites read — their chains from the root (a site's skin turn reads its joint's parent and
+ * helper child too). A fit runs it a few thousand times for a shape first seen, and each trial moves
+ * one slot: a thumb trial poses the 14 joints of the thumb's chain, not the hand's 30 (with the head's
+ * sites' chains), and turns again only the joint whose values changed. Same arithmetic per joint, so
+ * the same numbers as posing all of them. */
 function handPoser(skeleton: Skeleton, side: HandSide) {
   const ids = handshapeBapIds(side);
   const hand = skeleton.joints.flatMap((j, index) => {
     const baps = JOINT_BAPS.get(j.name);
     return baps && j.name.startsWith(`${side}_`) && /(thumb|index|middle|ring|pinky)/.test(j.name) ? [{ index, baps }] : [];
   });
-  const row = new Int32Array(186);
   const joint = (name: string) => skeleton.joints.findIndex((j) => j.name === name);
   const site = (name: string) => skeleton.sites.find((s) => s.name === name);
-  // The fits read only this hand's joints and sites (a site's skin turn reads its joint's parent and
-  // helper child too): forward kinematics over those and their ancestors, 30 of ada's 70 joints. The
-  // fit of a shape first seen runs this a few thousand times (~4 ms warm, tens of ms in a cold
-  // Worker: it was most of a new sign's synthesis there).
-  const read = [...hand.map((h) => h.index), joint(`${side}_wrist`)];
-  for (const s of skeleton.sites) if (s.name.startsWith(`${side}_`)) read.push(s.parent, ...(s.twist?.helper?.child !== undefined ? [s.twist.helper.child] : []));
-  const only = ancestry(skeleton, read.filter((i) => i >= 0));
-  // The arm stays at rest: only the hand's entries change between calls.
-  const local: (ReturnType<typeof jointRotation> | undefined)[] = skeleton.joints.map(() => undefined);
   return {
     joint,
     site,
-    pose(values: Int32Array) {
-      for (let k = 0; k < ids.length; k++) row[ids[k]! - 1] = values[k]!;
-      for (const h of hand) local[h.index] = jointRotation(row, 0, h.baps);
-      const p = forwardKinematics(skeleton, local, only);
-      return {
-        at: (i: number) => p.position[i]!,
-        siteAt: (s: NonNullable<ReturnType<typeof site>>) => sitePosition(skeleton, p, s),
+    reading(joints: readonly number[], sites: readonly SkeletonSite[]) {
+      const read = [...joints];
+      for (const s of sites) read.push(s.parent, ...(s.twist?.helper?.child !== undefined ? [s.twist.helper.child] : []));
+      const only = ancestry(skeleton, read);
+      const posed = new Set(only);
+      // Each turned joint with the BAP values it was last turned by (NaN: not yet).
+      const turned = hand.filter((h) => posed.has(h.index)).map((h) => ({ ...h, columns: [h.baps.column.x, h.baps.column.y, h.baps.column.z], was: [NaN, NaN, NaN] }));
+      const row = new Int32Array(186);
+      const local: (ReturnType<typeof jointRotation> | undefined)[] = skeleton.joints.map(() => undefined);
+      return (values: Int32Array) => {
+        for (let k = 0; k < ids.length; k++) row[ids[k]! - 1] = values[k]!;
+        for (const t of turned) {
+          let same = true;
+          for (let a = 0; a < 3; a++) {
+            const v = t.columns[a]! < 0 ? 0 : row[t.columns[a]!]!;
+            if (v !== t.was[a]) same = false;
+            t.was[a] = v;
+          }
+          if (!same) local[t.index] = jointRotation(row, 0, t.baps);
+        }
+        const p = forwardKinematics(skeleton, local, only);
+        return {
+          at: (i: number) => p.position[i]!,
+          siteAt: (s: SkeletonSite) => sitePosition(skeleton, p, s),
+        };
       };
     },
   };
 }
+type HandPose = ReturnType<ReturnType<ReturnType<typeof handPoser>['reading']>>;
 
 /** Distance from a point to a polyline, and the nearest point on it. */
 function toPolyline(p: Vec3, line: readonly Vec3[]): { d: number; at: Vec3 } {
@@ -81,12 +97,13 @@ function toPolyline(p: Vec3, line: readonly Vec3[]): { d: number; at: Vec3 } {
   return best;
 }
 
-/** Minimises f over [−range, range] degrees around 0, coarse to fine; returns BAP units. */
-function search(f: (value: number) => number, range = CALIBRATION_RANGE): number {
+/** Minimises f over [−range, range] degrees around 0, coarse to fine; returns BAP units. A step
+ * (see Steps) after each pair of trials. */
+function* search(f: (value: number) => number, range = CALIBRATION_RANGE): Steps<number> {
   let best = 0;
   let bestF = f(0);
   for (let step = 8; step >= 0.25; step /= 2) {
-    for (let improved = true; improved; ) {
+    for (let improved = true; improved; yield) {
       improved = false;
       for (const s of [-step, step]) {
         const v = best + s * DEG;
@@ -107,7 +124,7 @@ function search(f: (value: number) => number, range = CALIBRATION_RANGE): number
  * Per-slot offsets (BAP units, HANDSHAPE_SLOTS order) that make the table's zero true on this hand:
  * each finger straight in the palm plane and lying against its neighbour.
  */
-function calibrate(skeleton: Skeleton, side: HandSide): Int32Array {
+function* calibrate(skeleton: Skeleton, side: HandSide): Steps<Int32Array> {
   const hand = handPoser(skeleton, side);
   const offsets = new Int32Array(HANDSHAPE_SLOTS.length);
   const palm = hand.site(`${side}_palm`);
@@ -118,17 +135,18 @@ function calibrate(skeleton: Skeleton, side: HandSide): Int32Array {
     const tip = hand.site(`${side}_${f}_distal_tip`);
     return joints.every((j) => j >= 0) && tip ? { joints, tip } : undefined;
   };
-  const line = (pose: ReturnType<typeof hand.pose>, p: NonNullable<ReturnType<typeof points>>) => [...p.joints.map(pose.at), pose.siteAt(p.tip)];
+  const line = (pose: HandPose, p: NonNullable<ReturnType<typeof points>>) => [...p.joints.map(pose.at), pose.siteAt(p.tip)];
   // 1. Straight: every phalanx square to the palm normal.
   for (const f of FINGERS) {
     const p = points(f);
     if (!p) continue;
+    const pose = hand.reading(p.joints, [p.tip]);
     for (let j = 0; j < 3; j++) {
       const k = slot(`${f}${j + 1}_flexion` as HandshapeSlot);
-      offsets[k] = search((v) => {
+      offsets[k] = yield* search((v) => {
         const trial = offsets.slice();
         trial[k] = v;
-        const l = line(hand.pose(trial), p);
+        const l = line(pose(trial), p);
         return Math.abs(dot(unit(sub(l[j + 1]!, l[j]!)), normal));
       });
     }
@@ -139,12 +157,13 @@ function calibrate(skeleton: Skeleton, side: HandSide): Int32Array {
     const q = points(beside);
     if (!p || !q) continue;
     const k = slot(`${f}1_pivot`);
-    const rest = hand.pose(offsets);
+    const poseOf = hand.reading([...p.joints, ...q.joints], [p.tip, q.tip]);
+    const rest = poseOf(offsets);
     const away = unit(sub(rest.at(p.joints[0]!), rest.at(q.joints[0]!))); // the finger's own side
-    offsets[k] = search((v) => {
+    offsets[k] = yield* search((v) => {
       const trial = offsets.slice();
       trial[k] = v;
-      const pose = hand.pose(trial);
+      const pose = poseOf(trial);
       const tip = pose.siteAt(p.tip);
       const near = toPolyline(tip, line(pose, q));
       // Never past the neighbour: a tip on its far side counts as far off.
@@ -155,25 +174,69 @@ function calibrate(skeleton: Skeleton, side: HandSide): Int32Array {
   return offsets;
 }
 
-const caches = new WeakMap<Skeleton, { offsets: Record<HandSide, Int32Array>; shapes: Map<number, Int32Array> }>();
+/**
+ * A fit in steps: a generator that yields between runs of a few trial poses (one sweep of a search)
+ * and returns its answer, so that the engine's Worker can fit shapes in slices of its idle time
+ * (src/engine/warm-up.ts) and answer a request between two slices. Run at once, it is the same work.
+ */
+export type Steps<T> = Generator<void, T, void>;
 
-function cacheOf(skeleton: Skeleton) {
-  let cache = caches.get(skeleton);
-  if (!cache) caches.set(skeleton, (cache = { offsets: { r: calibrate(skeleton, 'r'), l: calibrate(skeleton, 'l') }, shapes: new Map() }));
-  return cache;
+/** Runs steps to their end. */
+function finish<T>(steps: Steps<T>): T {
+  for (;;) {
+    const next = steps.next();
+    if (next.done) return next.value;
+  }
+}
+
+/** Per skeleton: each side's calibration and each fitted shape (key: base, negative for the left
+ * hand — a number, not a string made on each call: writeFingers asks twice per hand and frame), and
+ * the fits begun and not finished (a slice of idle time ended inside them). */
+interface Fits {
+  done: Map<number | HandSide, Int32Array>;
+  begun: Map<number | HandSide, Steps<Int32Array>>;
+}
+const caches = new WeakMap<Skeleton, Fits>();
+
+function fitsOf(skeleton: Skeleton): Fits {
+  let fits = caches.get(skeleton);
+  if (!fits) caches.set(skeleton, (fits = { done: new Map(), begun: new Map() }));
+  return fits;
+}
+
+/** The answer for `key`, known or made: a fit begun earlier goes on where it stopped, whoever runs
+ * it on (a request, or the next slice of idle time) — each step is the fit's own next step, so the
+ * answer is the one a fit run at once gives. */
+function* once(fits: Fits, key: number | HandSide, make: () => Steps<Int32Array>): Steps<Int32Array> {
+  for (;;) {
+    const known = fits.done.get(key);
+    if (known) return known;
+    let steps = fits.begun.get(key);
+    if (!steps) fits.begun.set(key, (steps = make()));
+    const next = steps.next();
+    if (next.done) {
+      fits.begun.delete(key);
+      fits.done.set(key, next.value);
+      return next.value;
+    }
+    yield;
+  }
 }
 
 /** The finger and thumb values of a hand base on this skeleton (HANDSHAPE_SLOTS order). */
 export function fittedHandshape(skeleton: Skeleton, base: number, side: HandSide): Int32Array | undefined {
+  const known = caches.get(skeleton)?.done.get(side === 'r' ? base : -base);
+  return known ?? (handshapeValues(base) ? finish(fitSteps(skeleton, base, side)) : undefined);
+}
+
+/** fittedHandshape in steps (see Steps); returns undefined for a base that is not a hand. */
+export function* fitSteps(skeleton: Skeleton, base: number, side: HandSide): Steps<Int32Array | undefined> {
   const table = handshapeValues(base);
   if (!table) return undefined;
-  const cache = cacheOf(skeleton);
-  // By number, not a string made on each call (writeFingers asks twice per hand and frame).
-  const key = side === 'r' ? base : -base;
-  let fitted = cache.shapes.get(key);
-  if (!fitted) {
-    const offsets = cache.offsets[side];
-    fitted = table.map((v, k) => v + offsets[k]!);
+  const fits = fitsOf(skeleton);
+  return yield* once(fits, side === 'r' ? base : -base, function* () {
+    const offsets = yield* once(fits, side, () => calibrate(skeleton, side));
+    let fitted: Int32Array = table.map((v, k) => v + offsets[k]!);
     // A knuckle spreads only while the finger is straight (its side ligaments lock it when bent), and
     // a pivot about the palm normal would tilt a curled finger sideways: the closing turn fades with
     // the knuckle's flexion.
@@ -184,29 +247,29 @@ export function fittedHandshape(skeleton: Skeleton, base: number, side: HandSide
     }
     const shape = handshapeOf(base);
     const touches = shape?.thumb.touches;
-    if (touches) fitted = close(skeleton, fitted, side, TIP[touches]);
-    else if (shape && THUMB_PLACES[shape.thumb.state]) fitted = placeThumb(skeleton, fitted, side, shape);
-    cache.shapes.set(key, fitted);
-  }
-  return fitted;
+    if (touches) fitted = yield* close(skeleton, fitted, side, TIP[touches]);
+    else if (shape && THUMB_PLACES[shape.thumb.state]) fitted = yield* placeThumb(skeleton, fitted, side, shape);
+    return fitted;
+  });
 }
 
-function close(skeleton: Skeleton, start: Int32Array, side: HandSide, finger: string): Int32Array {
+function* close(skeleton: Skeleton, start: Int32Array, side: HandSide, finger: string): Steps<Int32Array> {
   const values = start.slice();
   const hand = handPoser(skeleton, side);
   const thumbTip = hand.site(`${side}_thumb_distal_tip`);
   const fingerTip = hand.site(`${side}_${finger}_distal_tip`);
   if (!thumbTip || !fingerTip) return values;
   const free = [...THUMB_FREE, [`${finger}1_flexion`, 20, 80] as const, [`${finger}2_flexion`, 20, 100] as const].map(([s, min, max]) => ({ k: slot(s as HandshapeSlot), min: min * DEG, max: max * DEG }));
+  const poseOf = hand.reading([], [thumbTip, fingerTip]);
   const gap = () => {
-    const pose = hand.pose(values);
+    const pose = poseOf(values);
     // Tip sites sit on the skin of each pad: a ring is closed when they are about a pad apart.
     const d = distance(pose.siteAt(thumbTip), pose.siteAt(fingerTip));
     let drift = 0;
     for (const f of free) drift += ((values[f.k]! - start[f.k]!) / (60 * DEG)) ** 2;
     return Math.max(0, d - 0.008) + 0.0005 * drift;
   };
-  return descend(values, free, gap, 12);
+  return yield* descend(values, free, gap, 12);
 }
 
 /** The hand's own frame in the default pose: out of the palm, wrist → knuckles, toward the thumb. */
@@ -259,7 +322,7 @@ const THUMB_RANGE: readonly [slot: HandshapeSlot, min: number, max: number][] = 
 const THUMB_CLEARANCE = 0.013;
 
 /** Puts the thumb tip at its place against the closed fingers, keeping the thumb out of them. */
-function placeThumb(skeleton: Skeleton, start: Int32Array, side: HandSide, shape: HandshapePose): Int32Array {
+function* placeThumb(skeleton: Skeleton, start: Int32Array, side: HandSide, shape: HandshapePose): Steps<Int32Array> {
   const hand = handPoser(skeleton, side);
   const palm = hand.site(`${side}_palm`);
   const tipSite = hand.site(`${side}_thumb_distal_tip`);
@@ -269,7 +332,7 @@ function placeThumb(skeleton: Skeleton, start: Int32Array, side: HandSide, shape
   const wrist = hand.joint(`${side}_wrist`);
   if (!palm?.normal || !tipSite || thumb.some((j) => j < 0) || wrist < 0 || FINGERS.some((f) => !fingerTips[f] || fingerJoints[f].some((j) => j < 0))) return start;
   const values = start.slice();
-  const rest = hand.pose(values);
+  const rest = hand.reading([...FINGERS.flatMap((f) => fingerJoints[f]), wrist], [...FINGERS.map((f) => fingerTips[f]!), palm])(values);
   const normal = unit(palm.normal);
   const axis = unit(sub(rest.at(fingerJoints.middle[0]!), rest.at(wrist)));
   const radial = unit(sub(rest.at(fingerJoints.index[0]!), rest.at(fingerJoints.pinky[0]!)));
@@ -277,8 +340,9 @@ function placeThumb(skeleton: Skeleton, start: Int32Array, side: HandSide, shape
   const place = THUMB_PLACES[shape.thumb.state]!(lines, { normal, axis, radial }, shape);
   const palmAt = rest.siteAt(palm);
   const free = THUMB_RANGE.map(([s, min, max]) => ({ k: slot(s), min: min * DEG, max: max * DEG }));
+  const poseOf = hand.reading(thumb, [tipSite]);
   const cost = () => {
-    const pose = hand.pose(values);
+    const pose = poseOf(values);
     const tip = pose.siteAt(tipSite);
     let c = distance(tip, place.at);
     // The thumb's bones stay out of the fingers (the tip may lie between the two it goes between)
@@ -294,15 +358,15 @@ function placeThumb(skeleton: Skeleton, start: Int32Array, side: HandSide, shape
     });
     return c;
   };
-  return descend(values, free, cost, 16);
+  return yield* descend(values, free, cost, 16);
 }
 
 /**
  * Coordinate descent over the free slots of a hand shape (BAP units, each kept within its range):
  * steps of 16° halving to 1°, at most `rounds` sweeps per step size, a change kept only when it
- * lowers `cost`. Changes `values` in place and returns it.
+ * lowers `cost`. Changes `values` in place and returns it; a step (see Steps) after each sweep.
  */
-function descend(values: Int32Array, free: readonly { k: number; min: number; max: number }[], cost: () => number, rounds: number): Int32Array {
+function* descend(values: Int32Array, free: readonly { k: number; min: number; max: number }[], cost: () => number, rounds: number): Steps<Int32Array> {
   let best = cost();
   for (let step = 16 * DEG; step >= 1 * DEG; step /= 2) {
     for (let round = 0; round < rounds; round++) {
@@ -318,6 +382,7 @@ function descend(values: Int32Array, free: readonly { k: number; min: number; ma
           } else values[f.k] = was;
         }
       }
+      yield;
       if (!improved) break;
     }
   }
