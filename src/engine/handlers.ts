@@ -8,6 +8,7 @@ import type { AvatarData } from '../export/avatar-data.ts';
 import { exportFile, type FileFormatName } from '../export/formats.ts';
 import type { OnProgress } from '../export/pose.ts';
 import type { Skeleton } from '../kinematics/skeleton.ts';
+import { DEFAULT_SKELETON } from '../kinematics/default-skeleton.ts';
 
 /** Avatars' skeletons seen, by their content (JSON, ~18 kB for ada; 0.2 ms to write). A Worker gets
  * a fresh copy of the skeleton with every request (structured clone), while synthesize keeps its rig
@@ -24,7 +25,16 @@ function warm(skeleton: Skeleton | undefined): Skeleton | undefined {
   if (skeletons.size > WARM_SKELETONS) skeletons.delete(skeletons.keys().next().value!);
   return skeleton;
 }
-const warmOptions = (options: SynthesisOptions | undefined) => (options?.skeleton ? { ...options, skeleton: warm(options.skeleton) } : options);
+/** The skeleton object the latest synthesis ran on (see warm(); the default skeleton when the
+ * request named none): the Worker fits hand shapes on it in its idle time (warm-up.ts). */
+let synthesizedOn: Skeleton | undefined;
+const warmOptions = (options: SynthesisOptions | undefined) => {
+  const skeleton = warm(options?.skeleton);
+  synthesizedOn = skeleton ?? DEFAULT_SKELETON;
+  return skeleton ? { ...options, skeleton } : options;
+};
+/** That skeleton; undefined before any synthesis. */
+export const latestSkeleton = (): Skeleton | undefined => synthesizedOn;
 
 export const handlers = {
   parse: (text: string) => parseNotation(text),
