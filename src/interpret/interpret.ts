@@ -96,7 +96,7 @@ export function interpretSign(sign: Sign, body: BodyLandmarks): SignPlan {
   for (const s of [...handSymbols].sort((a, b) => a.y - b.y)) {
     const side = sideOf(s);
     const { finger, palm } = handOrientation(s.fill, s.rotation, s.base);
-    const hand: HandPlan = { side, symbol: s, base: s.base, finger, palm, at: handPlace(body, glyphCentre(s), head, frame.radius, frame.named), then: [] };
+    const hand: HandPlan = { side, symbol: s, base: s.base, finger, palm, at: handPlace(body, s, head, frame.radius, frame.named), then: [] };
     const first = plan.hands[side];
     if (!first) plan.hands[side] = hand;
     else first.then.push(hand);

@@ -5,11 +5,12 @@
 // that does not touch is held off (handPlace) come from the same reading. With no head drawn, the
 // hands are around the sign's centre in front of the chest.
 import type { Skeleton } from '../kinematics/skeleton.ts';
-import { add, scale, unit, type Vec3 } from '../kinematics/vec.ts';
+import { add, distance, scale, unit, type Vec3 } from '../kinematics/vec.ts';
 import type { HAnimSiteName } from '../../tables/hanim-joints.ts';
 import { BODY_PLACE_ROWS, HEAD_RADIUS, PLACE_UNIT_ADA, type BodyPlaceRow } from '../../tables/body-places.ts';
 import { GLYPH_SIZES_PACKED } from '../../tables/glyph-sizes.ts';
 import type { SignSymbol } from '../notation/types.ts';
+import { handPlane, pageAngle, pageVector } from './orientation.ts';
 
 /** Symbol key without the S ('20500') → [width, height], FSW units, unpacked from 'KKKKKWWHH' entries. */
 const GLYPH_SIZES: ReadonlyMap<string, readonly [number, number]> = new Map(
@@ -68,6 +69,10 @@ export interface BodyLandmarks {
   navel: Vec3;
   shoulderWidth: number;
   headHeight: number;
+  /** How far the right hand reaches from its palm centre (the r_palm site) in the default pose,
+   * metres: to the middle fingertip, to the wrist, and to its edges (half the index-to-little
+   * knuckle span) — what the edges of a flat hand glyph stand for (handPlace). */
+  hand: { tip: number; heel: number; edge: number };
   /** The places of tables/body-places.ts on this avatar, by name. */
   places: ReadonlyMap<string, BodyPlace>;
 }
@@ -85,6 +90,12 @@ export function landmarks(skeleton: Skeleton): BodyLandmarks {
   const chin = get('chin');
   const ls = get('l_shoulder_top');
   const rs = get('r_shoulder_top');
+  const joint = (name: string): Vec3 => {
+    const j = skeleton.joints.find((x) => x.name === name);
+    if (!j) throw new Error(`the avatar has no ${name} joint`);
+    return j.center;
+  };
+  const palm = get('r_palm');
   return {
     site: (name) => sites.get(name),
     face: [0, (forehead[1] + nose[1]) / 2, Math.max(forehead[2], nose[2] - 0.01)],
@@ -93,6 +104,7 @@ export function landmarks(skeleton: Skeleton): BodyLandmarks {
     navel: get('navel'),
     shoulderWidth: ls[0] - rs[0],
     headHeight: (forehead[1] - chin[1]) * 1.45,
+    hand: { tip: distance(palm, get('r_middle_distal_tip')), heel: distance(palm, joint('r_wrist')), edge: distance(joint('r_index1'), joint('r_pinky1')) / 2 },
     places: bodyPlaces(get, parents, new Map(skeleton.sites.map((s) => [s.name as string, s] as const))),
   };
 }
@@ -182,17 +194,33 @@ export const OFF_SKIN = 0.05;
  * (down to the chin) the hand is at the face place nearest on the rim — writers push the hand out of
  * the circle — and off its skin; lower it is in front of the neck, shoulder, chest or stomach place
  * nearest where it is drawn, and as far out to the side as drawn. Beside the head its height is the
- * written height (writtenHeight), and a hand pushed out above or below the circle is at the forehead
- * or the chin; below the rim it is the place's height moved by the written difference. Without a
- * head the sign centre is the neutral signing place in front of the lower chest and 1 FSW unit ≈
- * shoulder width / 70.
+ * written height of the glyph's centre (writtenHeight). A hand of the wall plane pushed out just
+ * above or below the circle is placed by the glyph's edge that faces the circle: that edge is read
+ * as a page point (at the forehead or the chin, or higher or lower on the face where the glyph
+ * overlaps the circle) and the part of the hand drawn there — the fingertips of a hand drawn fingers
+ * up under the chin, the heel of one drawn above the head — is held at it (nearPart); other hands
+ * hold their palm centre where the glyph's centre is read. Below the rim the palm is the place's
+ * height moved by the written difference. Without a head the sign centre is the neutral signing
+ * place in front of the lower chest and 1 FSW unit ≈ shoulder width / 70.
+ * Example: ASL THANK YOU, S15a00 at 494x512 under S2ff00 at 482x483 → the fingertips between the
+ * mouth and the chin, off the skin, the palm a hand's length lower.
  */
-export function handPlace(body: BodyLandmarks, page: { x: number; y: number }, head: { x: number; y: number } | undefined, radius = HEAD_RADIUS, named: ReadonlySet<string> = new Set()): Vec3 {
+export function handPlace(body: BodyLandmarks, hand: SignSymbol, head: { x: number; y: number } | undefined, radius = HEAD_RADIUS, named: ReadonlySet<string> = new Set()): Vec3 {
+  const centre = glyphCentre(hand);
   if (!head) {
     const unit = body.shoulderWidth / 70;
     const neutral: Vec3 = [0, body.sternum[1] - 0.06, body.sternum[2] + 0.22];
-    return [neutral[0] - (page.x - 500) * unit, neutral[1] - (page.y - 500) * unit, neutral[2]];
+    return [neutral[0] - (centre.x - 500) * unit, neutral[1] - (centre.y - 500) * unit, neutral[2]];
   }
+  const edge = facingEdge(hand, head, radius);
+  if (!edge) return heldAt(body, centre, head, radius, named);
+  const part = nearPart(body, hand, { x: edge.x - centre.x, y: centre.y - edge.y });
+  const at = heldAt(body, edge, head, radius, named);
+  return [at[0] - part[0], at[1] - part[1], at[2] - part[2]];
+}
+
+/** Where the part of a hand written at page point `page` is held (handPlace with a head circle). */
+function heldAt(body: BodyLandmarks, page: { x: number; y: number }, head: { x: number; y: number }, radius: number, named: ReadonlySet<string>): Vec3 {
   const row = pagePlace(page, head, radius, named);
   const place = body.places.get(row.name);
   if (!place) throw new Error(`the avatar has no place ${row.name}`);
@@ -202,9 +230,7 @@ export function handPlace(body: BodyLandmarks, page: { x: number; y: number }, h
   if (onRim(u, v)) {
     // Pushed out above or below the circle, the hand is at the forehead or the chin; beside it, at
     // the height drawn.
-    const top = body.places.get('forehead')?.row.page[1] ?? -0.6;
-    const bottom = body.places.get('chin')?.row.page[1] ?? 0.9;
-    return [at[0], writtenHeight(body, Math.min(bottom, Math.max(top, v))), at[2]];
+    return [at[0], writtenHeight(body, Math.min(RIM_BOTTOM, Math.max(RIM_TOP, v))), at[2]];
   }
   // Below the rim the page is read as drawn from the place: out to the side beyond it by as much as
   // written (one head radius is half the head's height on the avatar), higher or lower by the written
@@ -214,6 +240,49 @@ export function handPlace(body: BodyLandmarks, page: { x: number; y: number }, h
   // Moved down from a shoulder the hand would be in the chest: it stays off the trunk in front.
   const trunk = body.places.get(trunkPlaceNear(body, [x, y, at[2]], 0))!;
   return [x, y, Math.max(at[2], trunk.at[2] + OFF_SKIN)];
+}
+
+/** The written heights a hand on the rim is held between: the forehead's and the chin's (head radii
+ * below the circle's centre, tables/body-places.ts). */
+const RIM_TOP = BODY_PLACE_ROWS.find((r) => r.name === 'forehead')!.page[1];
+const RIM_BOTTOM = BODY_PLACE_ROWS.find((r) => r.name === 'chin')!.page[1];
+
+/**
+ * The middle of the edge of a hand glyph that faces the head circle, when the hand is pushed out of
+ * the circle above or below it (glyph centre outside the circle, within its width, above the
+ * forehead's or below the chin's written height, not further down than the rim reaches) and drawn in
+ * the wall plane, where the page's up is up on the body. A floor-plane glyph's height on the page is
+ * depth, and a hand beside the head is read at its centre's height: undefined for those.
+ */
+function facingEdge(hand: SignSymbol, head: { x: number; y: number }, radius: number): { x: number; y: number } | undefined {
+  if (handPlane(hand.fill).plane !== 'wall') return undefined;
+  const c = glyphCentre(hand);
+  const u = (c.x - head.x) / radius;
+  const v = (c.y - head.y) / radius;
+  if (Math.hypot(u, v) <= 1 || Math.abs(u) >= 1 || !onRim(u, v)) return undefined;
+  if (v > RIM_BOTTOM) return { x: c.x, y: hand.y };
+  if (v < RIM_TOP) return { x: c.x, y: hand.y + glyphSize(hand)[1] };
+  return undefined;
+}
+
+/** The flat hand glyph S15a00, fingers up (12 × 27 FSW units, tables/glyph-sizes.ts): its top edge
+ * is the middle fingertip, its bottom the wrist, its sides the hand's edges (BodyLandmarks.hand). */
+const FLAT_HAND = glyphSize({ base: 0x15a, fill: 0, rotation: 0 });
+
+/**
+ * The part of a wall-plane hand drawn at page offset `d` from its glyph's centre (FSW units, x to
+ * the page's right, y up), from the palm centre, humanoid frame, metres: along the glyph's up (the
+ * fingers) scaled so that the flat hand's top edge is the fingertips and its bottom the wrist, across
+ * it so that its sides are the hand's edges — a fist's shorter glyph gives its knuckles.
+ */
+function nearPart(body: BodyLandmarks, hand: Pick<SignSymbol, 'rotation'>, d: { x: number; y: number }): Vec3 {
+  const [ux, uy] = pageVector(pageAngle(hand.rotation).angle);
+  const along = d.x * ux + d.y * uy;
+  const across = d.x * uy - d.y * ux;
+  const a = (along * (along > 0 ? body.hand.tip : body.hand.heel)) / (FLAT_HAND[1] / 2);
+  const b = (across * body.hand.edge) / (FLAT_HAND[0] / 2);
+  // Page right is the signer's right (−x), page up is up (+y).
+  return [-(a * ux + b * uy), a * uy - b * ux, 0];
 }
 
 /** Whether a page point (head radii from the circle's centre) is read on the head's rim. */

@@ -55,6 +55,7 @@ const CASES: Case[] = [
   { id: 11271, what: 'BOY: flat O beside the head at brow height', side: 'r', height: 'forehead', across: 'beside', acrossSite: 'r_temple', skin: 'r_temple', inside: headCentre },
   { id: 9697, what: 'HAWAII: H hand beside the head circle at mouth height', side: 'r', height: 'mouth', across: 'beside', acrossSite: 'r_mouth_corner', skin: 'r_mouth_corner', inside: headCentre },
   { id: 2943, what: 'WRONG: Y hand on the lower face (chin)', side: 'r', height: 'chin', across: 'front', acrossSite: 'chin', skin: 'chin', inside: headCentre },
+  { id: 3566, what: 'OLD: fist drawn in the floor plane just under the circle (its page height is depth, not height): palm at the chin', side: 'r', height: 'chin', across: 'front', acrossSite: 'chin', skin: 'chin', inside: headCentre },
   { id: 6977, what: 'a V name sign drawn out to the lower right, under the shoulder: in front of the right chest at sternum height', side: 'r', height: 'sternum', across: 'front', acrossSite: 'r_shoulder_top', skin: 'sternum', inside: chestCentre },
 ];
 
@@ -82,6 +83,46 @@ describe.skipIf(!dictionary)('hands without contact on real ASL dictionary signs
   }
 });
 
+/** The sign's first frame posed on ada: where `joint` of the right hand is. */
+function startOf(fsw: string, joint: string): Vec3 {
+  const parsed = parseNotation(fsw);
+  expect(parsed.diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
+  palmAtStart(parsed.signs, 'r');
+  return at(joint);
+}
+
+describe('a hand pushed out just above or below the head circle is placed by the edge that faces it', () => {
+  // ASL THANK YOU: flat hand S15a00 (12 × 27 units) under the head circle S2ff00 with its top edge,
+  // the fingertips, over the circle between mouth and chin; no contact star, arrow forward-down.
+  const THANK_YOU = 'M540x542S2ff00482x483S33e00482x483S15a00494x512S26500518x498';
+  it('THANK YOU: the fingertips at the lips and chin, the palm below the chin — not the fingertips at the forehead', () => {
+    const tip = startOf(THANK_YOU, 'r_middle_distal_tip');
+    const palm = at('r_palm');
+    const [chin, mouth, nose] = [at('chin'), at('mouth'), at('nose_tip')];
+    console.log(`THANK YOU: fingertip ${tip.map((c) => c.toFixed(3))}, palm ${palm.map((c) => c.toFixed(3))}; chin ${chin[1].toFixed(3)}, mouth ${mouth[1].toFixed(3)}, nose ${nose[1].toFixed(3)}`);
+    // As the reader sees it (the face's plane): within 3 cm of the chin–mouth line, below the nose.
+    const h = Math.min(mouth[1], Math.max(chin[1], tip[1]));
+    expect(Math.hypot(tip[0] - chin[0], tip[1] - h), 'fingertip against the chin and lips, seen from the front').toBeLessThan(0.03);
+    expect(tip[1], 'fingertip below the nose').toBeLessThan(nose[1]);
+    // In front of the lips, off the skin (5 cm along its normal) but not further than a hand away.
+    expect(tip[2] - mouth[2]).toBeGreaterThan(0.01);
+    expect(tip[2] - mouth[2]).toBeLessThan(0.09);
+    expect(palm[1], 'palm below the chin').toBeLessThan(chin[1] - 0.04);
+  });
+  it('a flat hand drawn fingers up just above the circle has its heel at the forehead, the fingers over the head', () => {
+    const wrist = startOf('M540x542S2ff00482x483S15a00494x459', 'r_wrist');
+    const tip = at('r_middle_distal_tip');
+    expect(Math.abs(wrist[1] - at('forehead')[1]), 'wrist at the forehead height').toBeLessThan(HEIGHT);
+    expect(tip[1], 'fingertips above the head').toBeGreaterThan(at('skull_vertex')[1]);
+  });
+  it('a fist drawn fingers up under the circle holds its top (the knuckles), not its centre, at the chin: palm lower than the flat hand’s by less than a hand', () => {
+    const fist = startOf('M540x542S2ff00482x483S20300495x512', 'r_palm');
+    const flat = startOf('M540x542S2ff00482x483S15a00494x512', 'r_palm');
+    expect(fist[1], 'fist palm above the flat hand’s').toBeGreaterThan(flat[1] + 0.03);
+    expect(fist[1], 'fist palm below the chin').toBeLessThan(at('chin')[1]);
+  });
+});
+
 describe('hands without contact drawn around the head circle (S2ff00 at 482,483; radius 18)', () => {
   const fsw = (hand: string) => {
     const parsed = parseNotation(`M560x620S2ff00482x483${hand}`);
@@ -95,6 +136,9 @@ describe('hands without contact drawn around the head circle (S2ff00 at 482,483;
     ['nose level', 0.1, 'nose_tip'],
     ['mouth level', 0.5, 'mouth'],
     ['chin level', 0.9, 'chin'],
+    // Beside the circle, lower than the chin: pushed out sideways, not below — read at its centre,
+    // at the chin's height (not by its top edge, which would lift the fingertips to the mouth).
+    ['below chin level', 1.3, 'chin'],
   ];
   for (const [what, v, height] of levels) {
     it(`a hand beside the circle at ${what} is held at the ${height}'s height, beside the face`, () => {
