@@ -1,11 +1,14 @@
-// Where hands written just above or below the head circle, with no contact, end up on the avatar
-// (the SignPuddle ASL dictionary ../shared/data/sgn4.spml, read in place; docs/signwriting-conventions.md
-// "a hand pushed out of the circle"): for every such hand of the wall plane whose fingers point up
-// the page (rotations 0, 1, 7 and their mirrors), the sign is synthesized for the bundled avatar ada
-// and its first frame posed by forward kinematics from the BAP rows. It prints, over those hands,
-// where the highest fingertip and the palm centre are against the face's landmarks on that frame
-// (heights above the chin, and which of forehead, eyes, nose, mouth, chin, below the chin the
-// fingertip is nearest in height), and the same for a few named signs.
+// Where hands written just outside the head circle, above or below the face's written heights, with
+// no contact, end up on the avatar (the SignPuddle ASL dictionary ../shared/data/sgn4.spml, read in
+// place; docs/signwriting-conventions.md "a hand pushed out below the chin's level"): for every
+// one-handed sign whose hand glyph is of the wall plane with the fingers up the page (rotations 0,
+// 1, 7 and their mirrors) and whose centre is under the circle (|u| < 1, 0.9 < v < 1.6), over it
+// (−1.6 < v < −0.6), or beside and below / above it (|u| < 2.8), the sign is synthesized for the
+// bundled avatar ada and its first frame posed by forward kinematics from the BAP rows. Per group it
+// prints where the highest fingertip and the palm centre are against the face's landmarks on that
+// frame (heights above the chin, and which of forehead, eyes, nose, mouth, chin, below the chin the
+// fingertip is nearest in height), a few named signs, and the hands under the circle whose
+// fingertip is at neither the mouth nor the chin.
 //   npx tsx scripts/hand-near-edge.ts              (every such sign; about a minute)
 //   npx tsx scripts/hand-near-edge.ts 1071 3336    (also print these entries)
 // Units: metres, humanoid frame (+y up, +z forward); v in head radii below the circle's centre.
@@ -61,7 +64,7 @@ const nearestInHeight = (y: number, face: Record<(typeof FACE)[number], Vec3>) =
 };
 
 const entries = parseSpml(readFileSync(spml, 'utf8')).entries;
-const rows: { id: string; gloss: string; where: 'below' | 'above'; tipAboveChin: number; palmAboveChin: number; tipNear: string; tipFront: number }[] = [];
+const rows: { id: string; gloss: string; where: 'below' | 'above' | 'beside and below' | 'beside and above'; tipAboveChin: number; palmAboveChin: number; tipNear: string; tipFront: number }[] = [];
 for (const e of entries) {
   const sign = e.sign;
   if (!sign) continue;
@@ -76,7 +79,7 @@ for (const e of entries) {
   const u = (g.x - c.x) / radius;
   const v = (g.y - c.y) / radius;
   // Pushed out just below the circle (the chin) or above it (the forehead), beside the middle of the face.
-  const where = v > 0.9 && v < 1.6 && Math.abs(u) < 1 ? 'below' : v < -0.6 && v > -1.6 && Math.abs(u) < 1 ? 'above' : undefined;
+  const where = v > 0.9 && v < 1.6 && Math.abs(u) < 1 ? 'below' : v < -0.6 && v > -1.6 && Math.abs(u) < 1 ? 'above' : v > 0.9 && v < 1.6 && Math.abs(u) < 2.8 ? 'beside and below' : v < -0.6 && v > -1.6 && Math.abs(u) < 2.8 ? 'beside and above' : undefined;
   const up = [0, 1, 7, 8, 9, 15].includes(hand.rotation);
   if (!where || !up || handPlane(hand.fill).plane !== 'wall') continue;
   const side = hand.rotation >= 8 && g.x < c.x ? 'l' : 'r';
@@ -95,9 +98,9 @@ const median = (xs: number[]) => {
   return s.length ? s[Math.floor(s.length / 2)]! : NaN;
 };
 const cm = (x: number) => `${(x * 100).toFixed(1)} cm`;
-for (const where of ['below', 'above'] as const) {
+for (const where of ['below', 'above', 'beside and below', 'beside and above'] as const) {
   const rs = rows.filter((r) => r.where === where);
-  console.log(`hands written just ${where} the head circle, wall plane, fingers up, no contact: ${rs.length} signs`);
+  console.log(`hands written ${where} the head circle (just), wall plane, fingers up, no contact: ${rs.length} signs`);
   if (!rs.length) continue;
   console.log(`  highest fingertip above the chin: median ${cm(median(rs.map((r) => r.tipAboveChin)))}; palm centre: median ${cm(median(rs.map((r) => r.palmAboveChin)))}; fingertip in front of the chin: median ${cm(median(rs.map((r) => r.tipFront)))}`);
   const near = new Map<string, number>();

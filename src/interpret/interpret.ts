@@ -93,20 +93,24 @@ export function interpretSign(sign: Sign, body: BodyLandmarks): SignPlan {
     return mirrored ? 'l' : 'r';
   };
   // Reading order (top to bottom) gives the start shape first and a changed shape after it.
-  for (const s of [...handSymbols].sort((a, b) => a.y - b.y)) {
-    const side = sideOf(s);
-    const { finger, palm } = handOrientation(s.fill, s.rotation, s.base);
-    const hand: HandPlan = { side, symbol: s, base: s.base, finger, palm, at: handPlace(body, s, head, frame.radius, frame.named), then: [] };
-    const first = plan.hands[side];
-    if (!first) plan.hands[side] = hand;
-    else first.then.push(hand);
-  }
-
+  const reading = [...handSymbols].sort((a, b) => a.y - b.y);
+  const firsts = new Map<HandSide, SignSymbol>();
+  for (const s of reading) if (!firsts.has(sideOf(s))) firsts.set(sideOf(s), s);
   for (const s of sign.symbols) {
     if (!CONTACTS.has(s.base)) continue;
     const star = glyphCentre(s);
-    const near = (['r', 'l'] as const).filter((h) => plan.hands[h]).sort((a, b) => boxDistance(star, plan.hands[a]!.symbol) - boxDistance(star, plan.hands[b]!.symbol))[0];
+    const near = (['r', 'l'] as const).filter((h) => firsts.has(h)).sort((a, b) => boxDistance(star, firsts.get(a)!) - boxDistance(star, firsts.get(b)!))[0];
     if (near) frame.starred.add(near);
+  }
+  for (const s of reading) {
+    const side = sideOf(s);
+    const { finger, palm } = handOrientation(s.fill, s.rotation, s.base);
+    // A hand a star is by touches where the star says, with the part it names: its glyph is read at
+    // its centre; a hand held off the skin also by the edge that faces the face (handPlace).
+    const hand: HandPlan = { side, symbol: s, base: s.base, finger, palm, at: handPlace(body, s, head, frame.radius, frame.named, !frame.starred.has(side)), then: [] };
+    const first = plan.hands[side];
+    if (!first) plan.hands[side] = hand;
+    else first.then.push(hand);
   }
   const dynamics: [SignSymbol, DynamicsMeaning, number | undefined][] = [];
   for (const s of sign.symbols) {

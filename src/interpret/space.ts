@@ -194,25 +194,27 @@ export const OFF_SKIN = 0.05;
  * (down to the chin) the hand is at the face place nearest on the rim — writers push the hand out of
  * the circle — and off its skin; lower it is in front of the neck, shoulder, chest or stomach place
  * nearest where it is drawn, and as far out to the side as drawn. Beside the head its height is the
- * written height of the glyph's centre (writtenHeight). A hand of the wall plane pushed out just
- * above or below the circle is placed by the glyph's edge that faces the circle: that edge is read
- * as a page point (at the forehead or the chin, or higher or lower on the face where the glyph
- * overlaps the circle) and the part of the hand drawn there — the fingertips of a hand drawn fingers
- * up under the chin, the heel of one drawn above the head — is held at it (nearPart); other hands
- * hold their palm centre where the glyph's centre is read. Below the rim the palm is the place's
+ * written height of the glyph's centre (writtenHeight); pushed out above the circle it is at the
+ * forehead. A hand of the wall plane pushed out below the chin's height (under the circle or beside
+ * and below it) is placed by the glyph's top edge, which faces the face (facingEdge): that edge is
+ * read as a page point (at the chin, or higher on the face where the glyph overlaps the circle) and
+ * the part of the hand drawn there — the fingertips of a hand drawn fingers up, a fist's knuckles —
+ * is held at it (nearPart); other hands hold their palm centre where the glyph's centre is read,
+ * as does a hand that touches (`byEdge` false: the star says where and with which part).
+ * Below the rim the palm is the place's
  * height moved by the written difference. Without a head the sign centre is the neutral signing
  * place in front of the lower chest and 1 FSW unit ≈ shoulder width / 70.
  * Example: ASL THANK YOU, S15a00 at 494x512 under S2ff00 at 482x483 → the fingertips between the
  * mouth and the chin, off the skin, the palm a hand's length lower.
  */
-export function handPlace(body: BodyLandmarks, hand: SignSymbol, head: { x: number; y: number } | undefined, radius = HEAD_RADIUS, named: ReadonlySet<string> = new Set()): Vec3 {
+export function handPlace(body: BodyLandmarks, hand: SignSymbol, head: { x: number; y: number } | undefined, radius = HEAD_RADIUS, named: ReadonlySet<string> = new Set(), byEdge = true): Vec3 {
   const centre = glyphCentre(hand);
   if (!head) {
     const unit = body.shoulderWidth / 70;
     const neutral: Vec3 = [0, body.sternum[1] - 0.06, body.sternum[2] + 0.22];
     return [neutral[0] - (centre.x - 500) * unit, neutral[1] - (centre.y - 500) * unit, neutral[2]];
   }
-  const edge = facingEdge(hand, head, radius);
+  const edge = byEdge ? facingEdge(hand, head, radius) : undefined;
   if (!edge) return heldAt(body, centre, head, radius, named);
   const part = nearPart(body, hand, { x: edge.x - centre.x, y: centre.y - edge.y });
   const at = heldAt(body, edge, head, radius, named);
@@ -248,21 +250,19 @@ const RIM_TOP = BODY_PLACE_ROWS.find((r) => r.name === 'forehead')!.page[1];
 const RIM_BOTTOM = BODY_PLACE_ROWS.find((r) => r.name === 'chin')!.page[1];
 
 /**
- * The middle of the edge of a hand glyph that faces the head circle, when the hand is pushed out of
- * the circle above or below it (glyph centre outside the circle, within its width, above the
- * forehead's or below the chin's written height, not further down than the rim reaches) and drawn in
- * the wall plane, where the page's up is up on the body. A floor-plane glyph's height on the page is
- * depth, and a hand beside the head is read at its centre's height: undefined for those.
+ * The middle of a hand glyph's top edge when the hand is pushed out below the chin's written height
+ * (glyph centre outside the circle, on the rim — under it or beside it, not further down than the
+ * rim reaches) and drawn in the wall plane, where the page's up is up on the body: that edge faces
+ * the face and is what the writer put at it. Undefined otherwise: a floor-plane glyph's height on
+ * the page is depth, a hand beside the face or above the circle is read at its centre.
  */
 function facingEdge(hand: SignSymbol, head: { x: number; y: number }, radius: number): { x: number; y: number } | undefined {
   if (handPlane(hand.fill).plane !== 'wall') return undefined;
   const c = glyphCentre(hand);
   const u = (c.x - head.x) / radius;
   const v = (c.y - head.y) / radius;
-  if (Math.hypot(u, v) <= 1 || Math.abs(u) >= 1 || !onRim(u, v)) return undefined;
-  if (v > RIM_BOTTOM) return { x: c.x, y: hand.y };
-  if (v < RIM_TOP) return { x: c.x, y: hand.y + glyphSize(hand)[1] };
-  return undefined;
+  if (Math.hypot(u, v) <= 1 || !onRim(u, v) || v <= RIM_BOTTOM) return undefined;
+  return { x: c.x, y: hand.y };
 }
 
 /** The flat hand glyph S15a00, fingers up (12 × 27 FSW units, tables/glyph-sizes.ts): its top edge

@@ -12,6 +12,9 @@ import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import type { Avatar } from '../../../src/avatar/binding.ts';
 import { distance, scale, add, sub, type Vec3 } from '../../../src/kinematics/vec.ts';
 import { avatar } from '../avatar/helpers.ts';
+import { interpretSign } from '../../../src/interpret/interpret.ts';
+import { landmarks } from '../../../src/interpret/space.ts';
+import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
 import { hasShared, readShared } from '../notation/shared-data.ts';
 
 const SPML = 'sgn4.spml';
@@ -91,7 +94,7 @@ function startOf(fsw: string, joint: string): Vec3 {
   return at(joint);
 }
 
-describe('a hand pushed out just above or below the head circle is placed by the edge that faces it', () => {
+describe('a hand pushed out below the chin’s height is placed by the glyph’s top edge, which faces the face', () => {
   // ASL THANK YOU: flat hand S15a00 (12 × 27 units) under the head circle S2ff00 with its top edge,
   // the fingertips, over the circle between mouth and chin; no contact star, arrow forward-down.
   const THANK_YOU = 'M540x542S2ff00482x483S33e00482x483S15a00494x512S26500518x498';
@@ -109,11 +112,25 @@ describe('a hand pushed out just above or below the head circle is placed by the
     expect(tip[2] - mouth[2]).toBeLessThan(0.09);
     expect(palm[1], 'palm below the chin').toBeLessThan(chin[1] - 0.04);
   });
-  it('a flat hand drawn fingers up just above the circle has its heel at the forehead, the fingers over the head', () => {
-    const wrist = startOf('M540x542S2ff00482x483S15a00494x459', 'r_wrist');
-    const tip = at('r_middle_distal_tip');
-    expect(Math.abs(wrist[1] - at('forehead')[1]), 'wrist at the forehead height').toBeLessThan(HEIGHT);
-    expect(tip[1], 'fingertips above the head').toBeGreaterThan(at('skull_vertex')[1]);
+  it.skipIf(!dictionary)('beside and below the chin too: CANDY’s index (entry 2557, drawn lower right of the circle) has its tip beside the mouth, not the eye', () => {
+    palmAtStart([dictionary!.get('2557')!], 'r');
+    const tip = at('r_index_distal_tip');
+    console.log(`CANDY: index tip ${tip.map((c) => c.toFixed(3))}; mouth ${at('mouth')[1].toFixed(3)}, r_eye ${at('r_eye')[1].toFixed(3)}`);
+    expect(Math.abs(tip[1] - at('mouth')[1]), 'index tip at the mouth’s height').toBeLessThan(HEIGHT);
+    expect(-(tip[0] - at('r_mouth_corner')[0]), 'beside the mouth corner, on the right').toBeGreaterThan(0);
+  });
+  it('a hand with a contact star by it is read at its glyph centre (the star says where and with which part it touches)', () => {
+    const body = landmarks(DEFAULT_SKELETON);
+    const plan = (fsw: string) => interpretSign(parseNotation(fsw).signs[0]!, body);
+    const held = plan(THANK_YOU).hands.r!.at;
+    const touching = plan('M540x542S2ff00482x483S15a00494x512S20500501x503S26500518x498');
+    expect(touching.contacts.map((c) => c.hand)).toEqual(['r']);
+    expect(Math.abs(touching.hands.r!.at[1] - body.chin[1]), 'palm at the chin, like a star').toBeLessThan(0.005);
+    expect(held[1], 'held off the skin: the palm a hand lower').toBeLessThan(body.chin[1] - 0.05);
+  });
+  it('a flat hand drawn fingers up just above the circle is not moved: its palm at the forehead, as beside the upper head', () => {
+    const palm = startOf('M540x542S2ff00482x483S15a00494x459', 'r_palm');
+    expect(Math.abs(palm[1] - at('forehead')[1]), 'palm at the forehead height').toBeLessThan(HEIGHT);
   });
   it('a fist drawn fingers up under the circle holds its top (the knuckles), not its centre, at the chin: palm lower than the flat hand’s by less than a hand', () => {
     const fist = startOf('M540x542S2ff00482x483S20300495x512', 'r_palm');
@@ -136,9 +153,6 @@ describe('hands without contact drawn around the head circle (S2ff00 at 482,483;
     ['nose level', 0.1, 'nose_tip'],
     ['mouth level', 0.5, 'mouth'],
     ['chin level', 0.9, 'chin'],
-    // Beside the circle, lower than the chin: pushed out sideways, not below — read at its centre,
-    // at the chin's height (not by its top edge, which would lift the fingertips to the mouth).
-    ['below chin level', 1.3, 'chin'],
   ];
   for (const [what, v, height] of levels) {
     it(`a hand beside the circle at ${what} is held at the ${height}'s height, beside the face`, () => {
