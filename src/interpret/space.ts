@@ -200,10 +200,9 @@ export const OFF_SKIN = 0.05;
  * read as a page point (at the chin, or higher on the face where the glyph overlaps the circle) and
  * the part of the hand drawn there — the fingertips of a hand drawn fingers up, a fist's knuckles —
  * is held at it (nearPart); other hands hold their palm centre where the glyph's centre is read,
- * as does a hand that touches (`byEdge` false: the star says where and with which part).
- * Below the rim the palm is the place's
- * height moved by the written difference. Without a head the sign centre is the neutral signing
- * place in front of the lower chest and 1 FSW unit ≈ shoulder width / 70.
+ * as does a hand that touches (`byEdge` false: the star says where and with which part). Below the
+ * rim the palm is the place's height moved by the written difference. Without a head the sign
+ * centre is the neutral signing place in front of the lower chest and 1 FSW unit ≈ shoulder width / 70.
  * Example: ASL THANK YOU, S15a00 at 494x512 under S2ff00 at 482x483 → the fingertips between the
  * mouth and the chin, off the skin, the palm a hand's length lower.
  */
