@@ -91,8 +91,9 @@ export function setupTransport(doc: Document, el: TransportElements, playback: P
   el.loop.addEventListener('change', () => (playback.loop = el.loop.checked));
   el.speed.addEventListener('change', () => (playback.speed = Number(el.speed.value)));
   el.timeline.addEventListener('input', () => {
+    const frame = Number(el.timeline.value); // read first: the pause puts the frame shown back
     playback.pause();
-    playback.seek(Number(el.timeline.value));
+    playback.seek(frame);
   });
   for (const type of ['play', 'pause', 'ended'] as const)
     doc.addEventListener(type, (e) => {

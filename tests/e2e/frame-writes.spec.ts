@@ -112,6 +112,12 @@ test('the timeline, the time label and the playhead give the exact frame when pa
   const playing = await page.evaluate(() => window.__app.state);
   await expect(timeline).toHaveAttribute('aria-valuetext', playing.sign >= 0 ? `playing, sign ${playing.sign + 1}: ${['hello', 'my', 'name'][playing.sign]}` : 'playing');
   await expect(page.locator('#time')).toHaveText(/^\d+\.\d s$/);
+  // Sought while playing: it pauses there (the pause's own words must not put the old frame back).
+  const sought = playing.frame + 5;
+  await timeline.fill(String(sought));
+  expect(await page.evaluate(() => window.__app.state)).toMatchObject({ frame: sought, playing: false });
+  await page.getByRole('button', { name: 'Replay' }).click();
+  await page.clock.runFor(500);
   await page.getByRole('button', { name: 'Pause' }).click();
   const { frame, frameCount, sign } = await page.evaluate(() => window.__app.state);
   await expect(timeline).toHaveValue(String(frame));
