@@ -6,32 +6,51 @@
  * later shapes count too).
  *
  *   npx tsx scripts/handshape-order.ts            (reads ../shared/data/sgn4.spml)
+ *
+ * tests/unit/engine/handshape-order.test.ts checks the table against the dictionary.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { parseSpml } from '../src/notation/index.ts';
+import { fileURLToPath } from 'node:url';
+import { parseSpml, type Sign } from '../src/notation/index.ts';
 import { interpretSign } from '../src/interpret/interpret.ts';
 import { landmarks } from '../src/interpret/space.ts';
 import type { HandPlan } from '../src/interpret/plan.ts';
 import { DEFAULT_SKELETON } from '../src/kinematics/default-skeleton.ts';
 
-const spml = resolve(import.meta.dirname, '../../shared/data/sgn4.spml');
-const body = landmarks(DEFAULT_SKELETON);
-const signs = new Map<string, number>();
-const entries = parseSpml(readFileSync(spml, 'utf8')).entries.flatMap((e) => (e.sign ? [e.sign] : []));
-for (const sign of entries) {
-  const plan = interpretSign(sign, body);
-  const here = new Set<string>();
-  for (const hand of Object.values(plan.hands) as HandPlan[]) for (const shape of [hand, ...hand.then]) here.add(`${shape.base} ${hand.side}`);
-  for (const key of here) signs.set(key, (signs.get(key) ?? 0) + 1);
+export interface ShapeCount {
+  base: number;
+  side: 'r' | 'l';
+  /** Signs that use it. */
+  n: number;
 }
-// Most signs first; ties by base, then right before left (a stable, readable order).
-const rows = [...signs].map(([key, n]) => ({ base: Number(key.split(' ')[0]), side: key.split(' ')[1]!, n })).sort((a, b) => b.n - a.n || a.base - b.base || (a.side === 'r' ? -1 : 1));
-const lines = [];
-for (let i = 0; i < rows.length; i += 8) lines.push(`  ${rows.slice(i, i + 8).map((r) => `[0x${r.base.toString(16)}, '${r.side}', ${r.n}]`).join(', ')},`);
-writeFileSync(
-  resolve(import.meta.dirname, '../tables/handshape-order.ts'),
-  `/**
+
+/** The shapes and sides these signs use, most signs first; ties by base, then right before left. */
+export function handshapeOrder(signs: readonly Sign[]): ShapeCount[] {
+  const body = landmarks(DEFAULT_SKELETON);
+  const counts = new Map<string, number>();
+  for (const sign of signs) {
+    const plan = interpretSign(sign, body);
+    const here = new Set<string>();
+    for (const hand of Object.values(plan.hands) as HandPlan[]) for (const shape of [hand, ...hand.then]) here.add(`${shape.base} ${hand.side}`);
+    for (const key of here) counts.set(key, (counts.get(key) ?? 0) + 1);
+  }
+  return [...counts]
+    .map(([key, n]) => ({ base: Number(key.split(' ')[0]), side: key.split(' ')[1] as 'r' | 'l', n }))
+    .sort((a, b) => b.n - a.n || a.base - b.base || (a.side === 'r' ? -1 : 1));
+}
+
+/** The signs of a SignPuddle SPML file. */
+export const spmlSigns = (text: string): Sign[] => parseSpml(text).entries.flatMap((e) => (e.sign ? [e.sign] : []));
+
+function write(): void {
+  const entries = spmlSigns(readFileSync(resolve(import.meta.dirname, '../../shared/data/sgn4.spml'), 'utf8'));
+  const rows = handshapeOrder(entries);
+  const lines = [];
+  for (let i = 0; i < rows.length; i += 8) lines.push(`  ${rows.slice(i, i + 8).map((r) => `[0x${r.base.toString(16)}, '${r.side}', ${r.n}]`).join(', ')},`);
+  writeFileSync(
+    resolve(import.meta.dirname, '../tables/handshape-order.ts'),
+    `/**
  * The hand shapes the engine's Worker fits to the avatar in its idle time, in this order
  * (src/engine/warm-up.ts): every base and side the SignPuddle ASL dictionary's signs use, the one
  * used by the most signs first.
@@ -45,5 +64,8 @@ export const HANDSHAPE_ORDER: readonly (readonly [base: number, side: 'r' | 'l',
 ${lines.join('\n')}
 ];
 `,
-);
-console.log(`${rows.length} shapes and sides from ${entries.length} signs`);
+  );
+  console.log(`${rows.length} shapes and sides from ${entries.length} signs`);
+}
+
+if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) write();
