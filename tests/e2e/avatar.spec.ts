@@ -56,10 +56,11 @@ for (const avatar of ['ada', 'ben']) {
   test(`${avatar}: the app's stage links 2 programs for the first draw, 4 with the face morphs`, async ({ page }) => {
     await page.addInitScript((name) => {
       localStorage.setItem('signwriting-avatar:avatar', name);
-      const seen = ((window as unknown as { __programs: { linked: number; atFirstDraw: number; used: number } }).__programs = { linked: 0, atFirstDraw: -1, used: 0 });
+      const seen = ((window as unknown as { __programs: { linked: number; atFirstDraw: number; used: number; renders: number } }).__programs = { linked: 0, atFirstDraw: -1, used: 0, renders: 0 });
       const gl = WebGL2RenderingContext.prototype;
       const link = gl.linkProgram;
       const use = gl.useProgram;
+      const clear = gl.clear;
       gl.linkProgram = function (program) {
         seen.linked++;
         return link.call(this, program);
@@ -68,6 +69,11 @@ for (const avatar of ['ada', 'ben']) {
         seen.used++;
         return use.call(this, program);
       };
+      // Each renderer.render clears the canvas first (three's autoClear): one clear, one drawn picture.
+      gl.clear = function (mask) {
+        seen.renders++;
+        return clear.call(this, mask);
+      };
       new PerformanceObserver((list) => {
         if (list.getEntries().some((e) => e.name === 'avatar-first-draw')) seen.atFirstDraw = seen.linked;
       }).observe({ entryTypes: ['mark'] });
@@ -75,14 +81,16 @@ for (const avatar of ['ada', 'ben']) {
     await page.goto('/');
     await page.waitForFunction(() => document.body.dataset.avatarMorphs !== undefined, null, { timeout: 60_000 });
     const programs = await page.evaluate(async () => {
-      const seen = (window as unknown as { __programs: { linked: number; atFirstDraw: number; used: number } }).__programs;
+      const seen = (window as unknown as { __programs: { linked: number; atFirstDraw: number; used: number; renders: number } }).__programs;
       const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
       await frame();
-      const before = seen.used;
+      const before = { used: seen.used, renders: seen.renders };
       document.querySelector<HTMLButtonElement>('[data-camera="face"]')!.click(); // one more draw, the face morphs in
       await frame();
-      return { atFirstDraw: seen.atFirstDraw, linked: seen.linked, perFrame: seen.used - before };
+      // Per drawn picture: a clip arriving meanwhile may draw one more.
+      const renders = seen.renders - before.renders;
+      return { atFirstDraw: seen.atFirstDraw, linked: seen.linked, drew: renders > 0, perFrame: (seen.used - before.used) / renders };
     });
-    expect(programs).toEqual({ atFirstDraw: 2, linked: 4, perFrame: 4 });
+    expect(programs).toEqual({ atFirstDraw: 2, linked: 4, drew: true, perFrame: 4 });
   });
 }
