@@ -112,6 +112,8 @@ test('the timeline, the time label and the playhead give the exact frame when pa
   const playing = await page.evaluate(() => window.__app.state);
   await expect(timeline).toHaveAttribute('aria-valuetext', playing.sign >= 0 ? `playing, sign ${playing.sign + 1}: ${['hello', 'my', 'name'][playing.sign]}` : 'playing');
   await expect(page.locator('#time')).toHaveText(/^\d+\.\d s$/);
+  // The shorter label while playing moves nothing: the timeline stays where it is when paused.
+  const playingAt = (await timeline.boundingBox())!;
   // Sought while playing: it pauses there (the pause's own words must not put the old frame back).
   const sought = playing.frame + 5;
   await timeline.fill(String(sought));
@@ -120,6 +122,7 @@ test('the timeline, the time label and the playhead give the exact frame when pa
   await page.clock.runFor(500);
   await page.getByRole('button', { name: 'Pause' }).click();
   const { frame, frameCount, sign } = await page.evaluate(() => window.__app.state);
+  expect(await timeline.boundingBox()).toEqual(playingAt);
   await expect(timeline).toHaveValue(String(frame));
   await expect(timeline).toHaveAttribute('aria-valuetext', `frame ${frame + 1} of ${frameCount}${sign >= 0 ? `, sign ${sign + 1}: ${['hello', 'my', 'name'][sign]}` : ''}`);
   await expect(page.locator('#time')).toHaveText(`${(frame / 25).toFixed(2)} s · frame ${frame + 1}/${frameCount}`);
