@@ -4,9 +4,9 @@
 // tables/body-places.ts on the avatar — the place a star touches (pagePlace) and the place a hand
 // that does not touch is held off (handPlace) come from the same reading. With no head drawn, the
 // hands are around the sign's centre in front of the chest.
-import type { Skeleton } from '../kinematics/skeleton.ts';
+import { jointIndex, type Skeleton } from '../kinematics/skeleton.ts';
 import { add, distance, scale, unit, type Vec3 } from '../kinematics/vec.ts';
-import type { HAnimSiteName } from '../../tables/hanim-joints.ts';
+import type { HAnimJointName, HAnimSiteName } from '../../tables/hanim-joints.ts';
 import { BODY_PLACE_ROWS, HEAD_RADIUS, PLACE_UNIT_ADA, type BodyPlaceRow } from '../../tables/body-places.ts';
 import { GLYPH_SIZES_PACKED } from '../../tables/glyph-sizes.ts';
 import type { SignSymbol } from '../notation/types.ts';
@@ -90,10 +90,10 @@ export function landmarks(skeleton: Skeleton): BodyLandmarks {
   const chin = get('chin');
   const ls = get('l_shoulder_top');
   const rs = get('r_shoulder_top');
-  const joint = (name: string): Vec3 => {
-    const j = skeleton.joints.find((x) => x.name === name);
-    if (!j) throw new Error(`the avatar has no ${name} joint`);
-    return j.center;
+  const joint = (name: HAnimJointName): Vec3 => {
+    const i = jointIndex(skeleton, name);
+    if (i < 0) throw new Error(`the avatar has no ${name} joint`);
+    return skeleton.joints[i]!.center;
   };
   const palm = get('r_palm');
   return {
