@@ -1,0 +1,65 @@
+/**
+ * Whether this tree synthesizes exactly what a baseline checkout does, over the whole SignPuddle ASL
+ * dictionary (../shared/data): every sign alone (slerp transitions), every `linearEvery`-th sign
+ * alone with linear transitions, and runs of three dictionary signs as one sentence (one in
+ * `sentenceEvery`): frame counts, spans, diagnostics and every BAP and FAP value and mask value
+ * compared exactly (Int32 for Int32). The check for a change meant to make synthesis faster without
+ * changing its output; prints the differences found (and exits 1), not a test.
+ *
+ *   npx tsx scripts/synthesis-exact.ts /path/to/baseline-checkout [sign limit]
+ */
+import { existsSync, readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { parseSpml } from '../src/notation/index.ts';
+import { synthesize, type SynthesisOptions } from '../src/keyframes/synthesize.ts';
+import type { FbaClip } from '../src/mpeg4/clip.ts';
+import type { Sign } from '../src/notation/types.ts';
+
+const [baseRoot, limitArg] = process.argv.slice(2);
+const data = resolve(import.meta.dirname, '../../shared/data/sgn4.spml');
+if (!baseRoot || !existsSync(resolve(baseRoot, 'src/keyframes/synthesize.ts'))) {
+  console.log('usage: synthesis-exact.ts <baseline checkout> [sign limit]');
+  process.exit(2);
+}
+if (!existsSync(data)) {
+  console.log(`no ${data}: nothing to check`);
+  process.exit(0);
+}
+const base = (await import(resolve(baseRoot, 'src/keyframes/synthesize.ts'))) as { synthesize: typeof synthesize };
+const entries = parseSpml(readFileSync(data, 'utf8')).entries.flatMap((e) => (e.sign ? [{ id: e.id, sign: e.sign }] : [])).slice(0, Number(limitArg ?? Infinity));
+const linearEvery = 5;
+const sentenceEvery = 50;
+
+/** The first difference between two clips, or undefined when they are the same. */
+function difference(a: FbaClip, b: FbaClip): string | undefined {
+  if (a.frameCount !== b.frameCount) return `frames ${a.frameCount} → ${b.frameCount}`;
+  for (const key of ['bap', 'fap', 'bapMask', 'fapMask'] as const) {
+    const x = a[key];
+    const y = b[key];
+    if (x.length !== y.length) return `${key} length ${x.length} → ${y.length}`;
+    for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return `${key}[${i}] ${x[i]} → ${y[i]}`;
+  }
+  const was = JSON.stringify([a.spans, a.diagnostics, a.frameRate]);
+  const now = JSON.stringify([b.spans, b.diagnostics, b.frameRate]);
+  return was === now ? undefined : `spans/diagnostics ${was.slice(0, 200)} → ${now.slice(0, 200)}`;
+}
+
+let clips = 0;
+let values = 0;
+const differences: string[] = [];
+const check = (label: string, signs: readonly Sign[], options?: SynthesisOptions) => {
+  const was = base.synthesize(signs, options);
+  const now = synthesize(signs, options);
+  clips++;
+  values += was.bap.length + was.fap.length;
+  const d = difference(was, now);
+  if (d) differences.push(`${label}: ${d}`);
+};
+entries.forEach(({ id, sign }, i) => {
+  check(`sign ${id}`, [sign]);
+  if (i % linearEvery === 0) check(`sign ${id} (linear)`, [sign], { interpolation: 'linear' });
+  if (i % sentenceEvery === 0 && i + 2 < entries.length) check(`signs ${id}…${entries[i + 2]!.id}`, [sign, entries[i + 1]!.sign, entries[i + 2]!.sign]);
+});
+console.log(`${entries.length} signs: ${clips} clips, ${values} BAP and FAP values compared with ${baseRoot}; ${differences.length} clips differ`);
+for (const d of differences.slice(0, 20)) console.log(`  ${d}`);
+process.exit(differences.length === 0 ? 0 : 1);
