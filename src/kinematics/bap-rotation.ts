@@ -51,14 +51,16 @@ export function jointRotation(row: ArrayLike<number>, offset: number, baps: Join
   // Shared and never written: most joints are at rest in most frames.
   if (y === 0 && z === 0 && x === 0) return IDENTITY;
   // Read-only too, so the joint's last answer is given again for the same values.
-  let last = LAST.get(baps);
-  if (last && last.y === y && last.z === z && last.x === x) return last.q;
+  const slot = column.y >= 0 ? column.y : column.z >= 0 ? column.z : column.x;
+  let last = LAST[slot];
+  if (last && last.baps === baps && last.y === y && last.z === z && last.x === x) return last.q;
   // q = Rx · Rz · Ry, each turn multiplied in place onto the one answer array.
   const q: Quat = [0, 0, 0, 1];
   if (y !== 0) mulInto(q, axisAngleInto(TURN, AXES.y, sign.y * y * STEP), q);
   if (z !== 0) mulInto(q, axisAngleInto(TURN, AXES.z, sign.z * z * STEP), q);
   if (x !== 0) mulInto(q, axisAngleInto(TURN, AXES.x, sign.x * x * STEP), q);
-  if (!last) LAST.set(baps, (last = { x, y, z, q }));
+  if (!last) LAST[slot] = last = { baps, x, y, z, q };
+  last.baps = baps;
   last.x = x;
   last.y = y;
   last.z = z;
@@ -68,10 +70,12 @@ export function jointRotation(row: ArrayLike<number>, offset: number, baps: Join
 
 /** jointRotation's scratch for the turn about one axis. */
 const TURN: Quat = [0, 0, 0, 0];
-/** Each joint's last rotation from jointRotation and the BAP values it came from: a hand keeps its
- * shape over most frames of a sign (over the dictionary, 4 in 5 turning joints are asked again with
- * the values of their last call). */
-const LAST = new WeakMap<JointBaps, { x: number; y: number; z: number; q: Readonly<Quat> }>();
+/** Each joint's last rotation from jointRotation and the BAP values it came from, in the slot of
+ * one of its columns (y, else z, else x: an array index, not a WeakMap lookup per call): a hand
+ * keeps its shape over most frames of a sign (over the dictionary, 4 in 5 turning joints are asked
+ * again with the values of their last call). A slot keeps the last of the joints sharing it (a
+ * JointBaps made apart from JOINT_BAPS may share a column); another is answered anew. */
+const LAST: ({ baps: JointBaps; x: number; y: number; z: number; q: Readonly<Quat> } | undefined)[] = new Array(BAPS.length).fill(undefined);
 
 /**
  * The BAP angles (radians, before the table's sign) that reproduce rotation q as Rx(a)·Rz(b)·Ry(c).

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { hypot } from '../../../src/kinematics/vec.ts';
 import { IDENTITY, axisAngle, mul, normalize, rotate, slerp, slerpArc, slerpAt, angleBetween, type Quat } from '../../../src/kinematics/quat.ts';
-import { JOINT_BAPS, jointRotation } from '../../../src/kinematics/bap-rotation.ts';
+import { JOINT_BAPS, jointRotation, type JointBaps } from '../../../src/kinematics/bap-rotation.ts';
 import { ancestry, forwardKinematics, forwardKinematicsInto, type Pose } from '../../../src/kinematics/skeleton.ts';
 import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
 import { BAP_COUNT } from '../../../src/mpeg4/clip.ts';
@@ -118,6 +118,20 @@ describe('jointRotation', () => {
     expect(jointRotation(row, 0, elbow)).toEqual(first);
     row[elbow.column.x] = 2000;
     expect(jointRotation(row, 0, elbow)).toEqual(mul(axisAngle([1, 0, 0], elbow.sign.x * 2000 * 1e-5), IDENTITY));
+  });
+
+  it('two joints sharing a column (one made apart from JOINT_BAPS) each get their own rotation, asked in turn', () => {
+    const elbow = JOINT_BAPS.get('r_elbow')!;
+    const flip = (s: 1 | -1): 1 | -1 => (s === 1 ? -1 : 1);
+    const mirrored: JointBaps = { joint: elbow.joint, column: { ...elbow.column }, sign: { x: flip(elbow.sign.x), y: flip(elbow.sign.y), z: flip(elbow.sign.z) } };
+    const row = new Int32Array(BAP_COUNT);
+    row[elbow.column.x] = 1000;
+    row[elbow.column.y] = -500;
+    const own = (b: JointBaps) => mul(axisAngle([1, 0, 0], b.sign.x * 1000 * 1e-5), mul(axisAngle([0, 1, 0], b.sign.y * -500 * 1e-5), IDENTITY));
+    for (let i = 0; i < 3; i++) {
+      expect(jointRotation(row, 0, elbow)).toEqual(own(elbow));
+      expect(jointRotation(row, 0, mirrored)).toEqual(own(mirrored));
+    }
   });
 });
 
