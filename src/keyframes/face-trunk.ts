@@ -12,6 +12,8 @@ export interface SignRows {
   frames: number;
   bap: Int32Array; // frames × 186
   fap: Int32Array; // frames × 68
+  /** The BAP ids the face and trunk key frames write (every other BAP is 0 on every row). */
+  bapIds: ReadonlySet<number>;
   /** The face and trunk symbols that move nothing, as diagnostics. */
   diagnostics: Diagnostic[];
 }
@@ -34,16 +36,16 @@ export function faceAndTrunkRows(plan: SignPlan, timing: SignTiming, multiplier:
   const placed = new Set(plan.places.map((p) => p.key));
   const diagnostics = [...face.notAnimated, ...trunk.notAnimated].filter((s) => !placed.has(s.key)).map((s) => notAnimated(s, signIndex));
   placeSparse(face.keyframes.map((k) => k.fap), fap, FAP_COUNT, n);
-  placeSparse(mergeBap(face.keyframes, trunk.keyframes), bap, BAP_COUNT, n);
-  return { frames: n, bap, fap, diagnostics };
+  const bapIds = placeSparse(mergeBap(face.keyframes, trunk.keyframes), bap, BAP_COUNT, n);
+  return { frames: n, bap, fap, bapIds, diagnostics };
 }
 
 /** Places sparse key frames (value by 1-based id) every step frames and interpolates linearly
- * between them. */
-export function placeSparse(keys: Map<number, number>[], rows: Int32Array, stride: number, frames: number) {
-  if (keys.length === 0) return;
-  const at = placeKeyframes(keys.length, frames);
+ * between them. Returns the ids written (the other values of `rows` are left as they are). */
+export function placeSparse(keys: Map<number, number>[], rows: Int32Array, stride: number, frames: number): ReadonlySet<number> {
   const ids = new Set<number>();
+  if (keys.length === 0) return ids;
+  const at = placeKeyframes(keys.length, frames);
   for (const k of keys) for (const id of k.keys()) ids.add(id);
   for (const id of ids) {
     for (let i = 0; i < keys.length; i++) {
@@ -57,6 +59,7 @@ export function placeSparse(keys: Map<number, number>[], rows: Int32Array, strid
       }
     }
   }
+  return ids;
 }
 
 /** The face's head BAPs over the trunk's, key frame by key frame (the shorter list holds its last). */

@@ -4,9 +4,9 @@
 // finger BAPs and the hand as written), arm-frame.ts (the arm solved for the frame), contact.ts
 // (what a touching hand touches, with which part, and how far it misses). This file runs the frames.
 import { BAP_COUNT } from '../mpeg4/clip.ts';
-import { jointRotation, writeJointRotation } from '../kinematics/bap-rotation.ts';
+import { jointRotation, writeJointRotation, type JointBaps } from '../kinematics/bap-rotation.ts';
 import { IDENTITY, type Quat } from '../kinematics/quat.ts';
-import { forwardKinematics, type Pose } from '../kinematics/skeleton.ts';
+import { forwardKinematicsInto, type Pose } from '../kinematics/skeleton.ts';
 import type { HandSide, SignPlan } from '../interpret/plan.ts';
 import { armFrame } from './arm-frame.ts';
 import { contactReports, type ContactReport } from './contact.ts';
@@ -36,11 +36,20 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
   const diagnostics: Diagnostic[] = [...plan.notAnimated.map((s) => notAnimated(s, signIndex)), ...rows.diagnostics];
   const tracks = handTracks(plan, rig);
   const local: Readonly<Quat>[] = rig.skeleton.joints.map(() => IDENTITY);
+  // Before the hands are posed a frame's row holds only the face's and trunk's BAPs: the driven
+  // joints they move are turned from it on every frame; the hands' fingers and arms they do not
+  // move are set back to rest (each frame poses them anew); every other joint stays at rest.
+  const moved = rig.driven.filter((d) => movedBy(rows.bapIds, d.baps));
+  const rested = tracks.flatMap((t) => [...rig.fingers[t.plan.side], ...rig.arms[t.plan.side]]).filter((d) => !moved.includes(d));
+  // Each hand's poses, written over on every frame: the one its arm is solved in and, when the
+  // other hand touches it, its whole body pose; the frame's readers keep no part of them.
+  const poses = tracks.map(() => ({ arm: emptyPose(), touched: emptyPose() }));
   let contactMiss = Number.NaN;
   for (let f = 0; f < n; f++) {
     const offset = f * BAP_COUNT;
     // Trunk, head and fingers first, from the BAP row so far; arms are solved on top.
-    for (const d of rig.driven) local[d.index] = jointRotation(bap, offset, d.baps);
+    for (const d of moved) local[d.index] = jointRotation(bap, offset, d.baps);
+    for (const d of rested) local[d.index] = IDENTITY;
     const hands: Partial<Record<HandSide, Pose>> = {};
     for (let order = 0; order < tracks.length; order++) {
       const track = tracks[order]!;
@@ -48,7 +57,7 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
       const progress = handProgress(plan, timing, track, f, order);
       writeFingers(rig.skeleton, track.plan, progress, bap, offset, side);
       for (const d of rig.fingers[side]) local[d.index] = jointRotation(bap, offset, d.baps);
-      const pose = forwardKinematics(rig.skeleton, local, track.poseJoints);
+      const pose = forwardKinematicsInto(poses[order]!.arm, rig.skeleton, local, track.poseJoints);
       const chain = rig.chains[side];
       const { solution, touchMiss } = armFrame({ rig, track, chain, pose, local, progress, goal: handGoal(track.plan, progress) }, hands);
       local[chain.shoulder] = solution.shoulder;
@@ -56,7 +65,7 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
       local[chain.wrist] = solution.wrist;
       if (touchMiss !== undefined) contactMiss = Math.max(Number.isNaN(contactMiss) ? 0 : contactMiss, touchMiss);
       // The other hand touches this one: its surfaces are read from this pose.
-      if (track.touched) hands[side] = forwardKinematics(rig.skeleton, local);
+      if (track.touched) hands[side] = forwardKinematicsInto(poses[order]!.touched, rig.skeleton, local);
     }
     // Arms into the BAP row.
     for (const track of tracks) for (const d of rig.arms[track.plan.side]) writeJointRotation(local[d.index]!, d.baps, bap, offset);
@@ -65,3 +74,11 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
   diagnostics.push(...reports.diagnostics);
   return { bap, fap: rows.fap, frames: n, contactMiss, contacts: reports.contacts, diagnostics };
 }
+
+const emptyPose = (): Pose => ({ rotation: [], position: [] });
+
+/** Whether a BAP of the joint is among `ids` (1-based). */
+const movedBy = (ids: ReadonlySet<number>, baps: JointBaps) => {
+  const { x, y, z } = baps.column;
+  return ids.has(x + 1) || ids.has(y + 1) || ids.has(z + 1);
+};
