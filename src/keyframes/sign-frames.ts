@@ -37,19 +37,28 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
   const tracks = handTracks(plan, rig);
   const local: Readonly<Quat>[] = rig.skeleton.joints.map(() => IDENTITY);
   // Before the hands are posed a frame's row holds only the face's and trunk's BAPs: the driven
-  // joints they move are turned from it on every frame; the hands' fingers and arms they do not
-  // move are set back to rest (each frame poses them anew); every other joint stays at rest.
+  // joints they move are turned from it on every frame; every other joint is at rest until a hand
+  // poses it (the arms, and the fingers of a hand solved after another, set back to rest on each
+  // frame first: a hand's pose is made before its own arm is solved and while the later hand's
+  // fingers wait).
   const moved = rig.driven.filter((d) => movedBy(rows.bapIds, d.baps));
-  const rested = tracks.flatMap((t) => [...rig.fingers[t.plan.side], ...rig.arms[t.plan.side]]).filter((d) => !moved.includes(d));
+  const rested = tracks.flatMap((t, order) => (order === 0 ? rig.arms[t.plan.side] : [...rig.arms[t.plan.side], ...rig.fingers[t.plan.side]]));
+  const turning = new Set([...moved, ...tracks.flatMap((t) => [...rig.arms[t.plan.side], ...rig.fingers[t.plan.side]])].map((d) => d.index));
   // Each hand's poses, written over on every frame: the one its arm is solved in and, when the
-  // other hand touches it, its whole body pose; the frame's readers keep no part of them.
-  const poses = tracks.map(() => ({ arm: emptyPose(), touched: emptyPose() }));
+  // other hand touches it, its whole body pose; the frame's readers keep no part of them. The arm's
+  // pose reads the shoulder's ancestors (and a touched place's): when none of them turns in this
+  // sign (the shoulder itself is at rest there) it is the same on every frame, and made once.
+  const poses = tracks.map((t) => ({
+    arm: emptyPose(),
+    touched: emptyPose(),
+    still: t.poseJoints !== undefined && t.poseJoints.every((j) => j === rig.chains[t.plan.side].shoulder || !turning.has(j)),
+  }));
   let contactMiss = Number.NaN;
   for (let f = 0; f < n; f++) {
     const offset = f * BAP_COUNT;
     // Trunk, head and fingers first, from the BAP row so far; arms are solved on top.
-    for (const d of moved) local[d.index] = jointRotation(bap, offset, d.baps);
     for (const d of rested) local[d.index] = IDENTITY;
+    for (const d of moved) local[d.index] = jointRotation(bap, offset, d.baps);
     const hands: Partial<Record<HandSide, Pose>> = {};
     for (let order = 0; order < tracks.length; order++) {
       const track = tracks[order]!;
@@ -57,7 +66,8 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
       const progress = handProgress(plan, timing, track, f, order);
       writeFingers(rig.skeleton, track.plan, progress, bap, offset, side);
       for (const d of rig.fingers[side]) local[d.index] = jointRotation(bap, offset, d.baps);
-      const pose = forwardKinematicsInto(poses[order]!.arm, rig.skeleton, local, track.poseJoints);
+      const posed = poses[order]!;
+      const pose = f > 0 && posed.still ? posed.arm : forwardKinematicsInto(posed.arm, rig.skeleton, local, track.poseJoints);
       const chain = rig.chains[side];
       const { solution, touchMiss } = armFrame({ rig, track, chain, pose, local, progress, goal: handGoal(track.plan, progress) }, hands);
       local[chain.shoulder] = solution.shoulder;
@@ -65,7 +75,7 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
       local[chain.wrist] = solution.wrist;
       if (touchMiss !== undefined) contactMiss = Math.max(Number.isNaN(contactMiss) ? 0 : contactMiss, touchMiss);
       // The other hand touches this one: its surfaces are read from this pose.
-      if (track.touched) hands[side] = forwardKinematicsInto(poses[order]!.touched, rig.skeleton, local);
+      if (track.touched) hands[side] = forwardKinematicsInto(posed.touched, rig.skeleton, local);
     }
     // Arms into the BAP row.
     for (const track of tracks) for (const d of rig.arms[track.plan.side]) writeJointRotation(local[d.index]!, d.baps, bap, offset);
