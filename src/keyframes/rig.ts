@@ -20,6 +20,10 @@ export interface Rig {
   fingers: Record<HandSide, Rig['driven']>;
   /** Shoulder, elbow and wrist of each arm, with their BAP columns. */
   arms: Record<HandSide, Rig['driven']>;
+  /** Each side's arm and fingers (arms then fingers): the joints its hand poses. */
+  hand: Record<HandSide, Rig['driven']>;
+  /** By skeleton index, the side whose hand poses the joint (undefined for the rest of the body). */
+  handOf: readonly (HandSide | undefined)[];
   /** Each palm site, and its offset from the wrist in the default pose. */
   palms: Record<HandSide, { site: SkeletonSite; offset: Vec3 }>;
   /** Sites by name. */
@@ -45,13 +49,20 @@ export function makeRig(skeleton: Skeleton, body: BodyLandmarks): Rig {
   };
   const centre = (name: string) => skeleton.joints[skeleton.joints.findIndex((j) => j.name === name)]!.center;
   const radial = (side: HandSide) => unit(sub(centre(`${side}_index1`), centre(`${side}_pinky1`)));
+  const fingers = { r: below(chains.r.wrist), l: below(chains.l.wrist) };
+  const arms = { r: arm(chains.r), l: arm(chains.l) };
+  const hand = { r: [...arms.r, ...fingers.r], l: [...arms.l, ...fingers.l] };
+  const handOf: (HandSide | undefined)[] = skeleton.joints.map(() => undefined);
+  for (const side of ['r', 'l'] as const) for (const d of hand[side]) handOf[d.index] = side;
   return {
     skeleton,
     body,
     chains,
     driven,
-    fingers: { r: below(chains.r.wrist), l: below(chains.l.wrist) },
-    arms: { r: arm(chains.r), l: arm(chains.l) },
+    fingers,
+    arms,
+    hand,
+    handOf,
     palms: { r: palm('r'), l: palm('l') },
     sites,
     places: new Map([...body.places].map(([name, p]) => [name, { name: name as SkeletonSite['name'], parent: p.parent, position: p.at, normal: p.normal }])),

@@ -42,8 +42,7 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
   // frame first: a hand's pose is made before its own arm is solved and while the later hand's
   // fingers wait).
   const moved = rig.driven.filter((d) => movedBy(rows.bapIds, d.baps));
-  const rested = tracks.flatMap((t, order) => (order === 0 ? rig.arms[t.plan.side] : [...rig.arms[t.plan.side], ...rig.fingers[t.plan.side]]));
-  const turning = new Set([...moved, ...tracks.flatMap((t) => [...rig.arms[t.plan.side], ...rig.fingers[t.plan.side]])].map((d) => d.index));
+  const turns = (j: number) => moved.some((d) => d.index === j) || tracks.some((t) => t.plan.side === rig.handOf[j]);
   // Each hand's poses, written over on every frame: the one its arm is solved in and, when the
   // other hand touches it, its whole body pose; the frame's readers keep no part of them. The arm's
   // pose reads the shoulder's ancestors (and a touched place's): when none of them turns in this
@@ -51,13 +50,16 @@ export function signFrames(plan: SignPlan, rig: Rig, multiplier: number, signInd
   const poses = tracks.map((t) => ({
     arm: emptyPose(),
     touched: emptyPose(),
-    still: t.poseJoints !== undefined && t.poseJoints.every((j) => j === rig.chains[t.plan.side].shoulder || !turning.has(j)),
+    still: t.poseJoints !== undefined && t.poseJoints.every((j) => j === rig.chains[t.plan.side].shoulder || !turns(j)),
   }));
   let contactMiss = Number.NaN;
   for (let f = 0; f < n; f++) {
     const offset = f * BAP_COUNT;
     // Trunk, head and fingers first, from the BAP row so far; arms are solved on top.
-    for (const d of rested) local[d.index] = IDENTITY;
+    for (let order = 0; order < tracks.length; order++) {
+      const side = tracks[order]!.plan.side;
+      for (const d of order === 0 ? rig.arms[side] : rig.hand[side]) local[d.index] = IDENTITY;
+    }
     for (const d of moved) local[d.index] = jointRotation(bap, offset, d.baps);
     const hands: Partial<Record<HandSide, Pose>> = {};
     for (let order = 0; order < tracks.length; order++) {

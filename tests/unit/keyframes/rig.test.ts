@@ -28,6 +28,14 @@ describe('makeRig', () => {
     expect(names(rig.arms.l)).toEqual(['l_elbow', 'l_shoulder', 'l_wrist']);
   });
 
+  it("each hand poses its arm and fingers (hand), and handOf names that side for exactly those joints", () => {
+    for (const side of ['r', 'l'] as const) {
+      expect(rig.hand[side]).toEqual([...rig.arms[side], ...rig.fingers[side]]);
+      const own = skeleton.joints.flatMap((_, i) => (rig.handOf[i] === side ? [i] : []));
+      expect(own).toEqual(rig.hand[side].map((d) => d.index).sort((a, b) => a - b));
+    }
+  });
+
   it("each palm site, offset from its wrist's centre in the default pose", () => {
     for (const side of ['r', 'l'] as const) {
       const palm = rig.palms[side];
