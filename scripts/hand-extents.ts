@@ -57,7 +57,7 @@ async function measure(name: 'ada' | 'ben', signs: readonly Sign[]): Promise<Mea
   const out: SignHands[] = [];
   for (let i = 0; i < signs.length; i += EVERY) {
     const clip = synthesize([signs[i]!], { skeleton: avatar.skeleton });
-    const shift = frontFollow(clip, avatar.skeleton, rest, view);
+    const shift = frontFollow(clip, avatar.skeleton, rest, view).all();
     const points: number[] = [];
     const frames: number[] = [];
     for (const span of clip.spans) {

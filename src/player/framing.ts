@@ -98,25 +98,71 @@ export function shiftToHold(view: PresetView, points: readonly number[]): number
 }
 
 /**
- * The Front camera's vertical shift (metres) for each frame of the clip: per sign the shift that
- * holds its hands and `keep` (x, y, z triples that must stay in the picture: the top of the head),
- * held over the sign's frames; between signs, before the first and after the last a smoothstep from
- * one to the next (0 = the resting picture at both ends).
+ * The Front camera's vertical shift (metres) over a clip: per sign the shift that holds its hands
+ * and `keep` (x, y, z triples that must stay in the picture: the top of the head), held over the
+ * sign's frames; between signs, before the first and after the last a smoothstep from one to the
+ * next (0 = the resting picture at both ends). Worked out as frames ask for it: a sign's shift is
+ * computed (its hands posed over its frames) the first time a frame needs it, so a new clip's first
+ * frame costs none when the clip starts at rest, as synthesized clips do (frame 0 is the resting
+ * picture), and the player poses that frame without waiting for the whole clip's framing.
  */
-export function followShifts(clip: FbaClip, skeleton: Skeleton, view: PresetView, keep: readonly number[]): Float32Array {
-  const out = new Float32Array(clip.frameCount);
-  const spans = [...clip.spans].sort((a, b) => a.start - b.start);
-  const shots = spans.map((s) => shiftToHold(view, [...keep, ...signingHandPoints(clip, skeleton, s.start, s.end)]));
-  // Way points: (frame, shift), the resting picture at the clip's ends, each sign's over its span.
-  const way: [number, number][] = [[0, 0]];
-  spans.forEach((s, i) => way.push([s.start, shots[i]!], [Math.max(s.start, s.end - 1), shots[i]!]));
-  way.push([Math.max(0, clip.frameCount - 1), 0]);
-  let w = 0;
-  for (let f = 0; f < clip.frameCount; f++) {
-    while (w + 2 < way.length && way[w + 1]![0] <= f) w++;
-    const [f0, s0] = way[w]!;
-    const [f1, s1] = way[w + 1] ?? way[w]!;
-    out[f] = f1 <= f0 ? s1 : s0 + (s1 - s0) * smoothstep(Math.min(1, Math.max(0, (f - f0) / (f1 - f0))));
+export class FollowPath {
+  private readonly spans: FbaClip['spans'];
+  /** Way points: frame, and the sign whose shift holds there (-1: the resting picture, 0). */
+  private readonly way: [frame: number, sign: number][];
+  private readonly shots: (number | undefined)[] = [];
+  private readonly shifts: Float32Array;
+  private readonly known: Uint8Array;
+
+  constructor(
+    private readonly clip: FbaClip,
+    private readonly skeleton: Skeleton,
+    private readonly view: PresetView,
+    private readonly keep: readonly number[],
+  ) {
+    this.spans = [...clip.spans].sort((a, b) => a.start - b.start);
+    this.way = [[0, -1]];
+    this.spans.forEach((s, i) => this.way.push([s.start, i], [Math.max(s.start, s.end - 1), i]));
+    this.way.push([Math.max(0, clip.frameCount - 1), -1]);
+    this.shifts = new Float32Array(clip.frameCount);
+    this.known = new Uint8Array(clip.frameCount);
   }
-  return out;
+
+  /** The shift at `frame` (clamped to the clip, rounded to a whole frame). */
+  at(frame: number): number {
+    const f = Math.min(this.clip.frameCount - 1, Math.max(0, Math.round(frame)));
+    if (f < 0) return 0;
+    if (!this.known[f]) {
+      // The way points around f: the first whose frame is past f ends the glide (or the hold) f is in.
+      let w = 0;
+      while (w + 2 < this.way.length && this.way[w + 1]![0] <= f) w++;
+      const [f0] = this.way[w]!;
+      const [f1] = this.way[w + 1] ?? this.way[w]!;
+      const next = this.way[w + 1] ? w + 1 : w;
+      const t = f1 <= f0 ? 1 : smoothstep(Math.min(1, Math.max(0, (f - f0) / (f1 - f0))));
+      const s0 = this.shotAt(w);
+      // At the start of a glide the next sign is not needed yet.
+      this.shifts[f] = t === 0 ? s0 : f1 <= f0 ? this.shotAt(next) : s0 + (this.shotAt(next) - s0) * t;
+      this.known[f] = 1;
+    }
+    return this.shifts[f]!;
+  }
+
+  /** Every frame's shift. */
+  all(): Float32Array {
+    for (let f = 0; f < this.clip.frameCount; f++) this.at(f);
+    return this.shifts;
+  }
+
+  private shotAt(w: number): number {
+    const sign = this.way[w]![1];
+    if (sign < 0) return 0;
+    const span = this.spans[sign]!;
+    return (this.shots[sign] ??= shiftToHold(this.view, [...this.keep, ...signingHandPoints(this.clip, this.skeleton, span.start, span.end)]));
+  }
+}
+
+/** Every frame's shift of the clip (FollowPath). */
+export function followShifts(clip: FbaClip, skeleton: Skeleton, view: PresetView, keep: readonly number[]): Float32Array {
+  return new FollowPath(clip, skeleton, view, keep).all();
 }

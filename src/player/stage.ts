@@ -5,7 +5,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Avatar } from '../avatar/binding.ts';
 import type { FbaClip } from '../mpeg4/clip.ts';
 import type { Skeleton } from '../kinematics/skeleton.ts';
-import { followShifts, type PresetView } from './framing.ts';
+import { FollowPath, type PresetView } from './framing.ts';
 
 export type CameraPreset = 'front' | 'side' | 'hands' | 'face';
 
@@ -129,8 +129,8 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
   let following = false;
   /** Where follow() last put the camera: anywhere else, the viewer has moved it. */
   const placed = new Vector3();
-  /** The Front view's shift per frame of each clip shown (metres), for the avatar it was made on. */
-  let shifts = new WeakMap<FbaClip, Float32Array>();
+  /** The Front view's shifts over each clip shown (metres), for the avatar it was made on. */
+  let shifts = new WeakMap<FbaClip, FollowPath>();
 
   function aim(view: PresetView, up = 0) {
     camera.fov = view.fov;
@@ -176,12 +176,12 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       if (camera.position.distanceToSquared(placed) > 1e-10) return void (following = false);
       let up = 0;
       if (clip) {
-        let perFrame = shifts.get(clip);
-        if (!perFrame) {
-          perFrame = frontFollow(clip, avatar.skeleton, rest, base);
-          shifts.set(clip, perFrame);
+        let path = shifts.get(clip);
+        if (!path) {
+          path = frontFollow(clip, avatar.skeleton, rest, base);
+          shifts.set(clip, path);
         }
-        up = perFrame[Math.min(perFrame.length - 1, Math.max(0, Math.round(frame)))] ?? 0;
+        up = path.at(frame);
       }
       if (Math.abs(camera.position.y - (base.position[1] + up)) > 1e-6) aim(base, up);
     },
@@ -383,13 +383,13 @@ export function frame(aspect: number, halfWidth: number, low: number, high: numb
   return { fov: FOV, position, target: [0, centreY, z] };
 }
 
-/** The Front view's vertical shift per frame of a clip (metres, followShifts), keeping the face in
+/** The Front view's vertical shifts over a clip (metres, FollowPath), keeping the face in
  * the picture, from the forehead (the eyebrows, which carry grammar) to the chin, at its depth. For
  * signs made low only the top of the hair may leave the picture: keeping it too would leave the
  * hands of some 14 % of signs cut instead of 3 % (ada; ben 7 % instead of 2 %; every 10th sign of
  * the dictionary, 15 mouth widths, scripts/hand-extents.ts). */
-export function frontFollow(clip: FbaClip, skeleton: Skeleton, rest: RestLandmarks, view: PresetView): Float32Array {
-  return followShifts(clip, skeleton, view, [0, rest.forehead, rest.face, 0, rest.chin, rest.face]);
+export function frontFollow(clip: FbaClip, skeleton: Skeleton, rest: RestLandmarks, view: PresetView): FollowPath {
+  return new FollowPath(clip, skeleton, view, [0, rest.forehead, rest.face, 0, rest.chin, rest.face]);
 }
 
 /** The camera of a preset for an avatar's rest landmarks at a view's aspect (width / height). */

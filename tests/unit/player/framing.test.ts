@@ -1,7 +1,7 @@
 // The Front camera that follows the signs (src/player/framing.ts): how far it moves to hold points,
 // and its path over a clip. Units: metres, humanoid frame (+y up, the camera looks along −z).
 import { describe, expect, it } from 'vitest';
-import { followShifts, shiftToHold, type PresetView } from '../../../src/player/framing.ts';
+import { FollowPath, followShifts, shiftToHold, type PresetView } from '../../../src/player/framing.ts';
 import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import { parseNotation } from '../../../src/notation/index.ts';
 import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
@@ -54,5 +54,26 @@ describe('followShifts', () => {
       expect(path[f + 1]!).toBeGreaterThanOrEqual(path[f]!);
       expect(path[f + 1]! - path[f]!).toBeLessThanOrEqual(1.5 * mean + 1e-6);
     }
+  });
+  it('is worked out as frames ask: the first frame (at rest) poses no hand, a sign is posed once, when a frame first needs it', () => {
+    let reads = 0;
+    const counted = new Proxy(DEFAULT_SKELETON, { get: (target, key, receiver) => (key === 'sites' && reads++, Reflect.get(target, key, receiver)) });
+    const lazy = new FollowPath(clip, counted, small, []);
+    expect(low!.start).toBeGreaterThan(0); // synthesized clips start at rest
+    expect(lazy.at(0)).toBe(0);
+    expect(reads, 'the first frame').toBe(0);
+    lazy.at(1); // the glide into the first sign
+    const first = reads;
+    expect(first).toBeGreaterThan(0);
+    for (let f = 1; f < low!.end; f++) lazy.at(f);
+    expect(reads, 'the first sign posed once').toBe(first);
+    lazy.at(low!.end); // the glide from it to the second
+    expect(reads).toBeGreaterThan(first);
+    // Asked in any order, the same shift at every frame as the whole path at once.
+    const again = new FollowPath(clip, DEFAULT_SKELETON, small, []);
+    for (let f = clip.frameCount - 1; f >= 0; f -= 3) expect(again.at(f)).toBe(path[f]);
+    expect(again.all()).toEqual(path);
+    expect(again.at(-5)).toBe(path[0]);
+    expect(again.at(clip.frameCount + 5)).toBe(path[clip.frameCount - 1]);
   });
 });
