@@ -5,11 +5,12 @@
 const CHUNK = 20;
 
 // A message round trip rather than setTimeout: it yields to input and rendering without the 4 ms
-// clamp, and a test's fake clock does not hold it back.
+// clamp, and a test's fake clock does not hold it back. Posted from an animation frame callback,
+// its task runs after that frame's style, layout and paint (player.ts: frameRendered).
 const channel = new MessageChannel();
 const waiting: (() => void)[] = [];
 channel.port1.onmessage = () => waiting.shift()?.();
-const yieldToPage = () =>
+export const yieldToPage = (): Promise<void> =>
   new Promise<void>((resolve) => {
     waiting.push(resolve);
     channel.port2.postMessage(0);

@@ -74,10 +74,14 @@ const session = createSession(
     },
     showClip(clip, list, ms, request) {
       signs.forget();
-      void plots.showClip(clip);
       marks.clip = String(request);
       playerStatus.textContent = clipStatus(list.length, clip, ms);
       if (player.load(clip, list.length > 0)) marks.clipDrawn = String(request);
+    },
+    frameRendered: () => player.frameRendered(),
+    showClipDetails(clip) {
+      player.showMarks(clip);
+      void plots.showClip(clip);
     },
     status: say,
     playerStatus: (text) => void (playerStatus.textContent = text),

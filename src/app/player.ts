@@ -7,6 +7,7 @@ import type { FbaClip } from '../mpeg4/clip.ts';
 import { Playback } from '../player/playback.ts';
 import { drawNow, type View } from './avatar-view.ts';
 import { avatarDrawn } from './first-view.ts';
+import { yieldToPage } from './chunks.ts';
 import { FrameStats } from './frame-stats.ts';
 import type { PageStats } from './test-hook.ts';
 import { setupTransport, type TransportElements } from './transport.ts';
@@ -15,8 +16,15 @@ export interface Player {
   playback: Playback;
   /** Measured by the loop so tests and benches can tell drawing cost from the rest (ms). */
   stats: PageStats;
-  /** Shows a new clip from its first frame (playing it when `play`); true if that frame was drawn now. */
+  /** Shows a new clip from its first frame (playing it when `play`); true if that frame was drawn now.
+   * Only what that frame needs: the timeline's marks come with showMarks. */
   load(clip: FbaClip, play: boolean): boolean;
+  /** The timeline's marks of the clip (after its first frame is on screen). */
+  showMarks(clip: FbaClip): void;
+  /** Resolves once the page has rendered its next frame (what was drawn is on screen): the next
+   * animation frame's callback posts a message, which runs after that frame's style, layout and
+   * paint. A hidden page renders no frame and resolves once it is shown again. */
+  frameRendered(): Promise<void>;
 }
 
 /** `glossOf(sign)` names the signs on the timeline; `onFrame` runs after each frame is posed. */
@@ -38,8 +46,15 @@ export function setupPlayer(doc: Document, el: TransportElements, view: View, gl
   doc.addEventListener('visibilitychange', () => {
     if (!doc.hidden) view.stage?.invalidate();
   });
+  /** Waiting for the next frame to be rendered (frameRendered). */
+  let rendered: (() => void)[] = [];
   function loop() {
     requestAnimationFrame(loop);
+    if (rendered.length > 0) {
+      const waiting = rendered;
+      rendered = [];
+      void yieldToPage().then(() => waiting.forEach((resolve) => resolve()));
+    }
     if (doc.hidden) return playback.resync();
     const now = performance.now();
     playback.tick(now);
@@ -64,5 +79,7 @@ export function setupPlayer(doc: Document, el: TransportElements, view: View, gl
       // The new clip's first frame, without waiting for the next animation frame.
       return drawNow(view);
     },
+    showMarks: (clip) => transport.renderMarks(clip),
+    frameRendered: () => new Promise((resolve) => rendered.push(resolve)),
   };
 }

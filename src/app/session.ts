@@ -1,7 +1,10 @@
 // The page's text → signs → clip. Every change of the text (typed, a link followed, a file opened,
 // the word choices) becomes a request: the engine reads the notation box, then synthesizes the signs
 // for the avatar. Requests are numbered; a result that comes back after a newer request started is
-// dropped, so the page never shows an older text's signs or clip. Typing waits for a pause
+// dropped, so the page never shows an older text's signs or clip. A new clip's first frame is drawn
+// as soon as it arrives; what that frame does not need (the clip's curves and timeline marks, the
+// signs' pictures and the diagnostics) follows once the page has rendered it, and only while that
+// clip is still the one shown (its curves) or its text still the newest (its reading). Typing waits for a pause
 // (WORDS_PAUSE_MS, NOTATION_PAUSE_MS); a link or a file is taken up at once. The engine's Worker is
 // started on the first request, and a Worker that died is started again and the text read once more
 // — not a second time if the same text stops it again (a text that kills the Worker would loop).
@@ -39,8 +42,13 @@ export interface SessionPage {
   reading(request: number): void;
   /** Shows what was read (signs, diagnostics); `current()` turns false once a newer request starts. */
   showReading(parsed: OpOutput<'parse'>, request: number, current: () => boolean): Promise<unknown>;
-  /** Shows the new clip of these signs, made in `ms` milliseconds. */
+  /** Shows the new clip of these signs, made in `ms` milliseconds: its first frame drawn now, with
+   * only what that frame needs. */
   showClip(clip: FbaClip, signs: readonly Sign[], ms: number, request: number): void;
+  /** Resolves once the page has rendered its next frame: the clip just shown is on screen. */
+  frameRendered(): Promise<unknown>;
+  /** What the clip's first frame did not need (its curves, the timeline's marks), for the clip shown. */
+  showClipDetails(clip: FbaClip, request: number): void;
   /** A sentence for the page's status line (reading) and the player's (animating). */
   status(text: string): void;
   playerStatus(text: string): void;
@@ -86,6 +94,9 @@ export function clipStatus(signCount: number, clip: Pick<FbaClip, 'frameCount' |
 export function createSession(page: SessionPage, startEngine: (onRestart: (message: string) => void) => Engine, source: Source): Session {
   /** The newest request's number. */
   let request = 0;
+  /** The newest request that reads the text, and the request whose clip is shown. */
+  let reading = 0;
+  let shown = 0;
   let signs: Sign[] = [];
   let written = NOTHING_WRITTEN;
   let started: Engine | undefined;
@@ -113,6 +124,7 @@ export function createSession(page: SessionPage, startEngine: (onRestart: (messa
   async function read() {
     const text = page.notation.value;
     const mine = ++request;
+    reading = mine;
     const current = () => mine === request;
     page.reading(mine);
     const avatar = await page.avatar();
@@ -130,8 +142,19 @@ export function createSession(page: SessionPage, startEngine: (onRestart: (messa
     }
     if (!current()) return; // a newer edit has been read already
     signs = answer.signs;
-    page.showClip(answer.clip, signs, performance.now() - from, mine);
-    await page.showReading(answer, mine, current);
+    await show(answer.clip, performance.now() - from, mine);
+    // The reading is this text's until another text is read (a resynthesis keeps the signs).
+    const newestReading = () => mine === reading;
+    if (newestReading()) await page.showReading(answer, mine, newestReading);
+  }
+
+  /** The clip of request `mine` on screen first, then its details once that frame is rendered
+   * (unless another clip was shown meanwhile: its own details follow it). */
+  async function show(clip: FbaClip, ms: number, mine: number) {
+    shown = mine;
+    page.showClip(clip, signs, ms, mine);
+    await page.frameRendered();
+    if (shown === mine) page.showClipDetails(clip, mine);
   }
 
   async function synthesize(mine: number) {
@@ -150,7 +173,7 @@ export function createSession(page: SessionPage, startEngine: (onRestart: (messa
       return;
     }
     if (mine !== request) return;
-    page.showClip(clip, signs, performance.now() - from, mine);
+    await show(clip, performance.now() - from, mine);
   }
 
   return {

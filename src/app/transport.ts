@@ -57,8 +57,10 @@ export interface TransportElements {
 export interface Transport {
   /** The play button says Play or Pause as playback is. */
   updatePlayButton(): void;
-  /** The timeline's range and marks for a new clip. */
+  /** The timeline's range for a new clip (what its first frame needs). */
   renderTimeline(clip: FbaClip | null): void;
+  /** The timeline's marks, one per sign with its gloss (after the clip's first frame). */
+  renderMarks(clip: FbaClip | null): void;
   /** The timeline, its spoken value and the time label at the playback's frame, each written only
    * when it changes. */
   showFrame(): void;
@@ -107,6 +109,9 @@ export function setupTransport(doc: Document, el: TransportElements, playback: P
       const count = clip?.frameCount ?? 0;
       el.timeline.max = String(Math.max(0, count - 1));
       el.timeline.disabled = count === 0;
+    },
+    renderMarks(clip) {
+      const count = clip?.frameCount ?? 0;
       const spans = clip?.spans ?? [];
       el.marks.replaceChildren(
         ...spans.slice(0, MARKS_MAX).map((s) => {

@@ -100,6 +100,97 @@ test('a link’s #fsw= (location.hash set on the page) is signed at once in one 
   expect((await state()).frames).toBeGreaterThan(two.frames);
 });
 
+/** An init script: in order, each first WebGL draw of a new clip (body[data-clip]) and each write of
+ * what the first frame does not need — the sign list, the timeline's marks, the curves' picker,
+ * legend and canvas, the diagnostics — into window.__order, with the clip shown then. */
+function recordOrder() {
+  window.__order = [];
+  const log = (what: string) => window.__order.push({ what, clip: document.body.dataset.clip ?? '' });
+  let drawnClip: string | undefined;
+  for (const name of ['drawElements', 'drawArrays'] as const) {
+    const draw = WebGL2RenderingContext.prototype[name] as (...a: unknown[]) => void;
+    (WebGL2RenderingContext.prototype as unknown as Record<string, unknown>)[name] = function (this: WebGL2RenderingContext, ...a: unknown[]) {
+      if (document.body.dataset.clip !== drawnClip) log('draw');
+      drawnClip = document.body.dataset.clip;
+      return draw.apply(this, a);
+    };
+  }
+  const details = ['signs', 'timeline-marks', 'plot-params', 'plot-legend', 'diagnostics'];
+  for (const method of ['replaceChildren', 'append'] as const) {
+    const original = Element.prototype[method] as (...nodes: (Node | string)[]) => void;
+    Element.prototype[method] = function (this: Element, ...nodes: (Node | string)[]) {
+      if (details.includes(this.id)) log(this.id);
+      return original.apply(this, nodes);
+    };
+  }
+  const fillRect = CanvasRenderingContext2D.prototype.fillRect;
+  CanvasRenderingContext2D.prototype.fillRect = function (this: CanvasRenderingContext2D, ...a: Parameters<typeof fillRect>) {
+    if (this.canvas.id === 'plot') log('plot');
+    return fillRect.apply(this, a);
+  };
+}
+
+test('a new clip’s first frame is drawn before its pictures, marks and curves are rebuilt; they follow once that frame is rendered, and a stale answer is never shown', async ({ page }) => {
+  await stubViteClient(page);
+  await page.addInitScript(recordOrder);
+  await page.addInitScript(countWorkerRequests);
+  await page.clock.install();
+  await page.goto(`/#fsw=${HELLO}`);
+  await page.waitForFunction(() => document.body.dataset.parsed !== undefined && document.body.dataset.parsed === document.body.dataset.clipDrawn && document.querySelectorAll('#signs li svg').length === 1, null, { timeout: 30_000 });
+  await expect.poll(() => page.locator('#plot-legend li').count(), { timeout: 10_000 }).toBeGreaterThan(0);
+  // From here no animation frame runs unless the test runs the clock: the page renders no frame.
+  await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 5000);
+  const marks = () => page.evaluate(() => ({ ...document.body.dataset }));
+  const before = await marks();
+  const legend = await page.locator('#plot-legend').innerText();
+  const page1 = await page.evaluate(() => ({ valuetext: document.getElementById('timeline')!.getAttribute('aria-valuetext') }));
+  await page.evaluate(() => window.__order.splice(0));
+
+  await page.evaluate((text) => (location.hash = `#fsw=${encodeURIComponent(text)}`), THREE);
+  const next = String(Number(before.reading) + 1);
+  await expect.poll(() => marks(), { timeout: 10_000 }).toMatchObject({ clip: next, clipDrawn: next });
+  // Drawn, and nothing else of the new clip yet: the list, the marks and the curves are the old ones.
+  expect(await page.evaluate(() => window.__order.splice(0))).toEqual([{ what: 'draw', clip: next }]);
+  await expect(page.locator('#signs li')).toHaveCount(1);
+  await expect(page.locator('#timeline-marks .mark')).toHaveCount(1);
+  expect(await page.locator('#plot-legend').innerText()).toBe(legend);
+  expect((await marks()).parsed).toBe(before.parsed);
+  // What the first frame needs is there: the timeline's range, its spoken value, the play button.
+  const frameCount = await page.evaluate(() => window.__app.state.frameCount);
+  await expect(page.locator('#timeline')).toHaveAttribute('max', String(frameCount - 1));
+  expect(await page.locator('#timeline').getAttribute('aria-valuetext')).not.toBe(page1.valuetext);
+  await expect(page.locator('#play')).toHaveText('Pause');
+
+  // One frame rendered: then the rest, all of it.
+  await page.clock.runFor(20);
+  await expect.poll(() => marks(), { timeout: 10_000 }).toMatchObject({ parsed: next });
+  await expect(page.locator('#signs li svg')).toHaveCount(3);
+  await expect(page.locator('#timeline-marks .mark')).toHaveCount(3);
+  await expect(page.locator('#status')).toHaveText('3 signs read');
+  const after = await page.evaluate(() => window.__order.splice(0));
+  expect(new Set(after.map((o) => o.what))).toEqual(new Set(['timeline-marks', 'plot-params', 'plot-legend', 'plot', 'signs', 'diagnostics']));
+  expect(after.every((o) => o.clip === next)).toBe(true);
+
+  // Two links followed at once (two hashchange tasks in a row): the first one's answer comes after
+  // the second was asked for and is dropped — never drawn, nor its list, marks or curves — the
+  // second is shown whole.
+  await page.evaluate(() => window.__posted.splice(0));
+  await page.evaluate(([a, b]) => {
+    location.hash = `#fsw=${encodeURIComponent(a)}`;
+    location.hash = `#fsw=${encodeURIComponent(b)}`;
+  }, [TWO, HELLO] as const);
+  const last = String(Number(next) + 2);
+  await expect.poll(() => marks(), { timeout: 10_000 }).toMatchObject({ reading: last, clipDrawn: last });
+  await page.clock.runFor(20);
+  await expect.poll(() => marks(), { timeout: 10_000 }).toMatchObject({ parsed: last });
+  expect(await page.evaluate(() => window.__posted.splice(0))).toEqual(['animate', 'animate']);
+  const stale = await page.evaluate(() => window.__order.splice(0));
+  expect(stale.filter((o) => o.what === 'draw')).toEqual([{ what: 'draw', clip: last }]);
+  expect(stale.every((o) => o.clip === last)).toBe(true);
+  await expect(page.locator('#signs li svg')).toHaveCount(1);
+  await expect(page.locator('#timeline-marks .mark')).toHaveCount(1);
+});
+
 test('<signing-avatar>: a changed fsw attribute, or the fsw property, makes the new clip in one Worker request and draws it with no timer or animation frame run', async ({ page }) => {
   await stubViteClient(page);
   // The element from its source, on a page of the dev server.
@@ -139,5 +230,6 @@ declare global {
   interface Window {
     __ready: { signs: number; duration: number }[];
     __posted: string[];
+    __order: { what: string; clip: string }[];
   }
 }

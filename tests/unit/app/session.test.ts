@@ -39,7 +39,27 @@ const clip = (frameCount: number) => ({ frameCount, frameRate: 25, diagnostics: 
 /** What the animate op gives: the reading and its clip. */
 const animated = (text: string, frameCount: number) => ({ ...parsed(text), clip: clip(frameCount) });
 
-function fakePage(log: string[]): SessionPage {
+/** The page's frames: frameRendered() waits until the test renders one (rendered()), unless `at
+ * once`; each wait and each frame is logged. */
+function fakeFrames(log: string[], atOnce = true) {
+  let waiting: (() => void)[] = [];
+  return {
+    frameRendered: () =>
+      new Promise<void>((resolve) => {
+        log.push('waits for the frame');
+        if (atOnce) resolve();
+        else waiting.push(resolve);
+      }),
+    rendered() {
+      log.push('frame rendered');
+      const now = waiting;
+      waiting = [];
+      for (const resolve of now) resolve();
+    },
+  };
+}
+
+function fakePage(log: string[], frames = fakeFrames(log)): SessionPage {
   return {
     words: { value: '' },
     notation: { value: '' },
@@ -50,6 +70,8 @@ function fakePage(log: string[]): SessionPage {
     reading: (request) => log.push(`reading ${request}`),
     showReading: async (p, request) => log.push(`shown ${request}: ${p.signs.map((s) => s.gloss ?? '-').join(' ')}`),
     showClip: (c, signs, _ms, request) => log.push(`clip ${request}: ${c.frameCount} frames, ${signs.length} signs`),
+    frameRendered: frames.frameRendered,
+    showClipDetails: (c, request) => log.push(`details ${request}: ${c.frameCount} frames`),
     status: (text) => log.push(`status ${text}`),
     playerStatus: (text) => log.push(`player ${text}`),
   };
@@ -214,6 +236,85 @@ describe('stale results are dropped', () => {
     engine.of('animate')[2]!.fail(new EngineRestarted('lost'));
     await settle();
     expect(log.filter((l) => l.startsWith('status'))).toEqual([]);
+  });
+});
+
+describe('the first frame first, then the rest', () => {
+  let frames: ReturnType<typeof fakeFrames>;
+  beforeEach(() => {
+    frames = fakeFrames(log, false);
+    page = fakePage(log, frames);
+  });
+  const shown = () => log.filter((l) => /^(clip|waits|frame|details|shown)/.test(l));
+
+  it('a new clip is shown at once; its details and the reading only after the page rendered that frame', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    page.notation.value = 'A B';
+    void session.read();
+    await settle();
+    engine.of('animate')[0]!.answer(animated('A B', 40));
+    await settle();
+    expect(shown()).toEqual(['clip 1: 40 frames, 2 signs', 'waits for the frame']);
+    frames.rendered();
+    await settle();
+    expect(shown()).toEqual(['clip 1: 40 frames, 2 signs', 'waits for the frame', 'frame rendered', 'details 1: 40 frames', 'shown 1: - -']);
+  });
+
+  it('a clip replaced before its frame was rendered gets no details, the newer one gets its own; a stale reading is not shown', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    page.notation.value = 'A';
+    void session.read();
+    await settle();
+    page.notation.value = 'B C';
+    void session.read();
+    await settle();
+    const [older, newer] = engine.of('animate');
+    older!.answer(animated('A', 10)); // answered first, but a newer text is being read: dropped
+    await settle();
+    expect(shown()).toEqual([]);
+    newer!.answer(animated('B C', 40));
+    await settle();
+    frames.rendered();
+    await settle();
+    expect(shown()).toEqual(['clip 2: 40 frames, 2 signs', 'waits for the frame', 'frame rendered', 'details 2: 40 frames', 'shown 2: - -']);
+  });
+
+  it('a newer clip shown while the older waits for its frame: the older gets no details, each clip only its own', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    page.notation.value = 'A';
+    void session.read();
+    await settle();
+    engine.of('animate')[0]!.answer(animated('A', 10));
+    await settle();
+    void session.resynthesize(); // the avatar changed before the frame was rendered
+    await settle();
+    engine.of('synthesize')[0]!.answer(clip(30));
+    await settle();
+    frames.rendered();
+    await settle();
+    // The reading of the text is still shown: the resynthesis read no other text.
+    expect(shown()).toEqual(['clip 1: 10 frames, 1 signs', 'waits for the frame', 'clip 2: 30 frames, 1 signs', 'waits for the frame', 'frame rendered', 'details 2: 30 frames', 'shown 1: -']);
+  });
+
+  it('a reading replaced by a newer text while its frame renders is not shown', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    page.notation.value = 'A';
+    void session.read();
+    await settle();
+    engine.of('animate')[0]!.answer(animated('A', 10));
+    await settle();
+    page.notation.value = 'B C';
+    void session.read();
+    await settle();
+    frames.rendered();
+    await settle();
+    // The clip shown is still A's: its details follow it; A's reading is not shown, B C's will be.
+    expect(shown()).toEqual(['clip 1: 10 frames, 1 signs', 'waits for the frame', 'frame rendered', 'details 1: 10 frames']);
+    engine.of('animate')[1]!.answer(animated('B C', 40));
+    await settle();
+    frames.rendered();
+    await settle();
+    expect(shown().slice(4)).toEqual(['clip 2: 40 frames, 2 signs', 'waits for the frame', 'frame rendered', 'details 2: 40 frames', 'shown 2: - -']);
   });
 });
 
