@@ -8,7 +8,8 @@
 // --first measures only the first view: bytes, the first draw and its phases; --floor also loads the
 // floor pages of bench/floor/ — a bare WebGL triangle, three.js's, a three.js skinned mesh — each run;
 // --frames measures the first view and the frames while signing only, no edits, no element;
-// --frames-min=N times at least N drawn frames (40); --trace=FILE keeps that trace).
+// --frames-min=N times at least N drawn frames (40); --trace=FILE keeps that trace; --compositor
+// traces each cold load up to the first draw and counts the pictures Chromium composited meanwhile).
 //
 // What is measured, and how:
 // - first avatar draw: the app's performance.mark('avatar-first-draw') (src/app/first-view.ts);
@@ -19,12 +20,23 @@
 //   (the page's thread blocks there while Chromium's GPU process — SwiftShader here — makes the
 //   context, links programs, draws) and inside the meshopt decoder's WebAssembly. The wrappers that
 //   time them are taken off at the first draw.
+// - pictures composited before it (--compositor): the display compositor's swaps from navigation to
+//   the first draw (Chromium's trace, category viz), and the GPU process's main thread time in them.
+//   In headless Chromium on SwiftShader a swap composites the whole window and reads it back (tens
+//   of ms each, on the thread that also runs WebGL's commands: the context's queries, the programs'
+//   links and the draw queue behind it). Most are the browser's own (the tab's throbber and favicon
+//   while the page loads); those with a picture of the page after the WebGL context was made are
+//   counted apart: the page's own share of that wait. Tracing costs a little time of its own.
 // - bytes before it: the gzip bodies the server sent for the requests it received before that moment
 //   (the server's own log, so the service worker's and the Worker's fetches count too).
 // - edit → new clip playing: from the edit (in the page, performance.now()) to the end of the first
 //   draw call's task once the new clip is in (body[data-clip] changed, or the element's ready event).
 //   UI: the notation box's input event (the app debounces typing); URL: location.hash = #fsw=…;
-//   element: setAttribute('fsw', …) (its fsw property sets the same attribute).
+//   element: setAttribute('fsw', …) (its fsw property sets the same attribute). Beside it, for URL
+//   and element edits, "on screen": to the end of the next frame the page renders after that draw
+//   (a message posted from the next animation frame callback runs after that frame's style, layout
+//   and paint, which the canvas's new picture is committed with) — work the page does after the
+//   draw call but before that frame (its DOM changes laid out) delays it there, not in the first.
 // - JS per rendered frame: each requestAnimationFrame callback that drew, timed around the callback
 //   (so it includes the WebGL calls' JS, not the GPU's work, which runs in Chromium's GPU process);
 //   when the app records its own split (window.__app.stats.frames) the share outside renderer.render
@@ -54,6 +66,8 @@ const FRAMES_ONLY = args.has('frames');
 const TRACE = args.get('trace');
 /** Drawn frames timed at least (--frames-min=N). */
 const FRAMES_MIN = Number(args.get('frames-min') ?? 40);
+/** --compositor: each cold load traced (category viz) up to the first draw for the pictures composited. */
+const COMPOSITOR = args.has('compositor');
 /** --floor: also the floor pages (bench/floor/floor.ts), each run beside the app's, same cold context. */
 const FLOOR = args.has('floor');
 const FLOOR_KINDS = { webgl: 'WebGL2 context, one flat triangle, no three.js', triangle: "three.js, the stage's renderer settings and lights, one lit triangle", skinned: 'the same, one skinned mesh (4,290 vertices, 70 bones)' } as const;
@@ -166,7 +180,8 @@ declare global {
     __bench: {
       firstGlDraw: number | null;
       frames: number[];
-      waiters: { ready: () => boolean; done: (t: number) => void }[];
+      /** done(t, shown): the end of the draw's task, and of the next frame rendered after it. */
+      waiters: { ready: () => boolean; done: (t: number, shown: number) => void }[];
       /** When the page first asked a canvas for a WebGL context (ms after navigation). */
       contextAsked: number | null;
       /** ms spent inside WebGL calls (the page's thread waits there for Chromium's GPU process, which
@@ -192,8 +207,25 @@ function probes() {
         if (bench.waiters.length) {
           const ready = bench.waiters.filter((w) => w.ready());
           bench.waiters = bench.waiters.filter((w) => !ready.includes(w));
-          // The end of this task: the whole picture has been drawn.
-          for (const w of ready) setTimeout(() => w.done(performance.now()), 0);
+          // The end of this task: the whole picture has been drawn; and the end of the next frame
+          // rendered, when the page has put it on screen.
+          for (const w of ready) {
+            let drawn: number | undefined;
+            let shown: number | undefined;
+            const both = () => drawn !== undefined && shown !== undefined && w.done(drawn, shown);
+            setTimeout(() => {
+              drawn = performance.now();
+              both();
+            }, 0);
+            window.requestAnimationFrame(() => {
+              const channel = new MessageChannel();
+              channel.port1.onmessage = () => {
+                shown = performance.now();
+                both();
+              };
+              channel.port2.postMessage(0);
+            });
+          }
         }
         return original.apply(this, a);
       };
@@ -296,6 +328,8 @@ interface Run {
   glbIn: number | null;
   /** CPU ms Chromium's processes used from navigation until the draw was seen, by process type. */
   cpu: Record<string, number> | null;
+  /** --compositor: the pictures composited before the first draw. */
+  composited: Composited | null;
   drawMs: number;
   signal: string;
   kb: number;
@@ -334,6 +368,8 @@ interface Split {
   workerMs: number;
   /** ms of the edit outside the engine's requests: main thread before and after, and the draw. */
   restMs: number;
+  /** ms from the edit to the end of the next frame rendered after the draw (on screen). */
+  shownMs: number;
 }
 const SPLITS: Record<string, Split[]> = {};
 
@@ -349,12 +385,12 @@ async function timeChange(page: Page, kind: 'ui' | 'url' | 'element', text: stri
         const before = document.body.dataset.clip;
         if (element) element.addEventListener('ready', () => (arrived = true), { once: true });
         const start = performance.now();
-        const done = (t: number) => {
+        const done = (t: number, shown: number) => {
           // The engine keeps the latest measure per op: one per op an edit asks for.
           const engine = (performance.getEntriesByType('measure') as PerformanceMeasure[]).filter((m) => m.name.startsWith('engine ') && m.startTime >= start && m.startTime + m.duration <= t);
           const engineMs = engine.reduce((n, m) => n + m.duration, 0);
           const workerMs = engine.reduce((n, m) => n + ((m.detail as { worker?: number } | null)?.worker ?? 0), 0);
-          resolve({ ms: t - start, split: { requests: engine.length, engineMs, workerMs, restMs: t - start - engineMs } });
+          resolve({ ms: t - start, split: { requests: engine.length, engineMs, workerMs, restMs: t - start - engineMs, shownMs: shown - start } });
         };
         bench.waiters.push({ ready: () => (element ? arrived : document.body.dataset.clip !== before), done });
         setTimeout(() => resolve(null), 5_000);
@@ -378,6 +414,7 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
   await page.addInitScript(KEEP_NAMES);
   await page.addInitScript(probes);
   log.length = 0;
+  if (COMPOSITOR) await browser.startTracing(page, { categories: COMPOSITOR_TRACE });
   const cpuBefore = chromiumCpu();
   await page.goto(`${base}/#text=hello`);
   await page.waitForFunction(() => performance.getEntriesByName('avatar-first-draw').length > 0 || window.__bench.firstGlDraw !== null, null, { timeout: 60_000 });
@@ -387,6 +424,7 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
     const mark = performance.getEntriesByName('avatar-first-draw')[0];
     return { ms: mark ? mark.startTime : window.__bench.firstGlDraw!, signal: mark ? 'mark' : 'first GL draw', origin: performance.timeOrigin };
   });
+  const composited = COMPOSITOR ? compositedBefore(await browser.stopTracing(), drawn.ms) : null;
   const at = drawn.origin + drawn.ms;
   const before = log.filter((s) => s.at <= at);
   const seen = await page.evaluate(() => {
@@ -461,6 +499,7 @@ async function runApp(browser: Browser, base: string, log: Sent[]): Promise<Run>
     phases,
     glbIn: seen.glbIn,
     cpu,
+    composited,
     drawMs: drawn.ms,
     signal: drawn.signal,
     kb: kb(before),
@@ -523,18 +562,63 @@ function drawnFrameCpu(trace: Buffer): { all: number[]; tick: number[]; page: nu
 /** The trace events of the page's own rendering after the frame's callbacks. */
 const PAGE_RENDERING = new Set(['UpdateLayoutTree', 'Layout', 'PrePaint', 'Paint', 'Layerize']);
 
-/** One cold load of a floor page: ms to its first-draw mark, and the CPU ms until then. */
-async function runFloor(browser: Browser, url: string): Promise<{ drawMs: number; cpu: number | null }> {
+/** The pictures composited before the first draw (--compositor). */
+interface Composited {
+  /** The display compositor's swaps from navigation to the first-draw mark, and the GPU process's
+   * main thread ms in them. */
+  swaps: number;
+  ms: number;
+  /** Of those, after the stage's WebGL context was made ('stage:webgl'), the ones with a new picture
+   * of the page in them (not only the browser's own), and their ms. */
+  page: number;
+  pageMs: number;
+}
+const COMPOSITOR_TRACE = ['viz', 'blink.user_timing'];
+
+/** Reads a trace of COMPOSITOR_TRACE over one load: the swaps (SkiaOutputSurfaceImplOnGpu::SwapBuffers)
+ * up to the page's 'avatar-first-draw' mark, `drawMs` after navigation. A swap has a picture of the
+ * page when a compositor frame from a frame sink other than the browser's (client id 0) was received
+ * since the swap before. */
+function compositedBefore(trace: Buffer, drawMs: number): Composited {
+  type Event = { name: string; ts: number; dur?: number; args?: { chrome_graphics_pipeline?: { step?: string; frame_sink_id?: { frame_sink_client_id?: number } } } };
+  const events = (JSON.parse(trace.toString()) as { traceEvents: Event[] }).traceEvents.sort((a, b) => a.ts - b.ts);
+  const out: Composited = { swaps: 0, ms: 0, page: 0, pageMs: 0 };
+  const draw = events.find((e) => e.name === 'avatar-first-draw');
+  if (!draw) return out;
+  const start = draw.ts - drawMs * 1000;
+  const context = events.find((e) => e.name === 'stage:webgl')?.ts ?? Infinity;
+  let pagePicture = false;
+  for (const e of events) {
+    if (e.ts < start || e.ts > draw.ts) continue;
+    const step = e.args?.chrome_graphics_pipeline;
+    if (step?.step === 'STEP_RECEIVE_COMPOSITOR_FRAME' && step.frame_sink_id?.frame_sink_client_id !== 0) pagePicture = true;
+    if (e.name !== 'SkiaOutputSurfaceImplOnGpu::SwapBuffers' || e.dur === undefined) continue;
+    out.swaps++;
+    out.ms += e.dur / 1000;
+    if (e.ts > context && pagePicture) {
+      out.page++;
+      out.pageMs += e.dur / 1000;
+    }
+    pagePicture = false;
+  }
+  return out;
+}
+
+/** One cold load of a floor page: ms to its first-draw mark, the CPU ms until then, and (--compositor)
+ * the pictures composited. */
+async function runFloor(browser: Browser, url: string): Promise<{ drawMs: number; cpu: number | null; composited: Composited | null }> {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
+  if (COMPOSITOR) await browser.startTracing(page, { categories: COMPOSITOR_TRACE });
   const before = chromiumCpu();
   await page.goto(url);
   await page.waitForFunction(() => performance.getEntriesByName('avatar-first-draw').length > 0, null, { timeout: 60_000 });
   const after = chromiumCpu();
   const drawMs = await page.evaluate(() => performance.getEntriesByName('avatar-first-draw')[0]!.startTime);
+  const composited = COMPOSITOR ? compositedBefore(await browser.stopTracing(), drawMs) : null;
   await context.close();
   const total = (c: Record<string, number>) => Object.values(c).reduce((a, b) => a + b, 0);
-  return { drawMs, cpu: before && after ? total(after) - total(before) : null };
+  return { drawMs, cpu: before && after ? total(after) - total(before) : null, composited };
 }
 
 async function runElement(browser: Browser, base: string): Promise<(number | null)[]> {
@@ -578,7 +662,7 @@ async function main() {
   const base = `http://127.0.0.1:${PORT}`;
   const runs: Run[] = [];
   const element: (number | null)[][] = [];
-  const floor = Object.fromEntries(Object.keys(FLOOR_KINDS).map((k) => [k, [] as { drawMs: number; cpu: number | null }[]]));
+  const floor = Object.fromEntries(Object.keys(FLOOR_KINDS).map((k) => [k, [] as Awaited<ReturnType<typeof runFloor>>[]]));
   try {
     for (let i = 0; i < RUNS; i++) {
       runs.push(await runApp(browser, base, log));
@@ -608,9 +692,17 @@ async function main() {
     const cpu = (k: string) => fmt(runs.map((r) => (k === 'total' ? Object.values(r.cpu!).reduce((a, b) => a + b, 0) : r.cpu![k]!)), 0);
     console.log(`    CPU ms of Chromium's processes until the draw was seen (10 ms ticks; the same on a loaded machine): renderer ${cpu('renderer')} · GPU process ${cpu('gpu-process')} · browser ${cpu('browser')} · other ${cpu('other')} · total ${cpu('total')}`);
   }
+  const composited = (list: (Composited | null)[]) => {
+    const c = list.filter((x): x is Composited => x !== null);
+    return c.length ? ` · composited ${fmt(c.map((x) => x.swaps))} pictures in ${fmt(c.map((x) => x.ms), 0, ' ms')} of the GPU process's main thread` : '';
+  };
+  if (COMPOSITOR) {
+    const c = runs.map((r) => r.composited!);
+    console.log(`    pictures composited before the draw (trace): ${fmt(c.map((x) => x.swaps))} in ${fmt(c.map((x) => x.ms), 0, ' ms')} of the GPU process's main thread; after the WebGL context, with a picture of the page ${fmt(c.map((x) => x.page))} in ${fmt(c.map((x) => x.pageMs), 0, ' ms')}`);
+  }
   if (FLOOR)
     for (const [kind, words] of Object.entries(FLOOR_KINDS))
-      console.log(`    floor, ${words.padEnd(70)} ${fmt(floor[kind]!.map((f) => f.drawMs), 0, ' ms')} · CPU ${fmt(floor[kind]!.map((f) => f.cpu), 0, ' ms')}`);
+      console.log(`    floor, ${words.padEnd(70)} ${fmt(floor[kind]!.map((f) => f.drawMs), 0, ' ms')} · CPU ${fmt(floor[kind]!.map((f) => f.cpu), 0, ' ms')}${composited(floor[kind]!.map((f) => f.composited))}`);
   if (FIRST_ONLY) return;
   for (const kind of ['ui', 'url'])
     console.log(`  edit → new clip drawn, ${kind === 'ui' ? 'UI (typing, debounced)' : 'URL #fsw= (no debounce)'}  ${[1, 2, 3].map((n) => `${n} sign${n > 1 ? 's' : ''} ${fmt(runs.map((r) => r.edits[`${kind} ${n}`] ?? null), 0, ' ms')}`).join(' / ')}`);
@@ -619,6 +711,7 @@ async function main() {
     const rows = [1, 2, 3].map((n) => SPLITS[`${kind} ${n}`] ?? []);
     if (rows.every((r) => r.length === 0)) continue;
     const part = (r: Split[], k: keyof Split, unit: string) => fmt(r.map((x) => x[k]), 0, unit);
+    console.log(`    ${kind}: edit → the next frame rendered after that draw (on screen)  ${rows.map((r, i) => `${i + 1} sign${i ? 's' : ''} ${part(r, 'shownMs', ' ms')}`).join(' / ')}`);
     console.log(`    ${kind}: engine requests / ms request→answer / of which in the Worker / outside the engine  ${rows.map((r, i) => `${i + 1}: ${part(r, 'requests', '')} / ${part(r, 'engineMs', '')} / ${part(r, 'workerMs', '')} / ${part(r, 'restMs', '')}`).join(' · ')}`);
   }
   console.log(`  JS per rendered frame while signing (rAF callback incl. WebGL calls) p50 ${fmt(col('frameP50'), 2, ' ms')} · p90 ${fmt(col('frameP90'), 2, ' ms')}`);
