@@ -2,8 +2,8 @@
  * Whether this tree synthesizes exactly what a baseline checkout does, over the whole SignPuddle ASL
  * dictionary (../shared/data): every sign alone (slerp transitions), every `linearEvery`-th sign
  * alone with linear transitions, and runs of three dictionary signs as one sentence (one in
- * `sentenceEvery`): frame counts, spans, diagnostics and every BAP and FAP value and mask value
- * compared exactly (Int32 for Int32). The check for a change meant to make synthesis faster without
+ * `sentenceEvery`), also as fingerspelled letters: frame counts, spans, diagnostics and every BAP
+ * and FAP value and mask value compared exactly (Int32 for Int32). The check for a change meant to make synthesis faster without
  * changing its output; prints the differences found (and exits 1), not a test.
  *
  *   npx tsx scripts/synthesis-exact.ts /path/to/baseline-checkout [sign limit]
@@ -58,7 +58,12 @@ const check = (label: string, signs: readonly Sign[], options?: SynthesisOptions
 entries.forEach(({ id, sign }, i) => {
   check(`sign ${id}`, [sign]);
   if (i % linearEvery === 0) check(`sign ${id} (linear)`, [sign], { interpolation: 'linear' });
-  if (i % sentenceEvery === 0 && i + 2 < entries.length) check(`signs ${id}…${entries[i + 2]!.id}`, [sign, entries[i + 1]!.sign, entries[i + 2]!.sign]);
+  if (i % sentenceEvery === 0 && i + 2 < entries.length) {
+    const run = [sign, entries[i + 1]!.sign, entries[i + 2]!.sign];
+    check(`signs ${id}…${entries[i + 2]!.id}`, run);
+    // The same run fingerspelled: each sign made at the spelling place, held 12 frames.
+    check(`signs ${id}…${entries[i + 2]!.id} (letters)`, run, { roles: ['letter', 'letter', 'letter'], holds: [12, 12, 12] });
+  }
 });
 console.log(`${entries.length} signs: ${clips} clips, ${values} BAP and FAP values compared with ${baseRoot}; ${differences.length} clips differ`);
 for (const d of differences.slice(0, 20)) console.log(`  ${d}`);
