@@ -106,14 +106,21 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
   controls.keys = { LEFT: 'ArrowLeft', UP: 'ArrowUp', RIGHT: 'ArrowRight', BOTTOM: 'ArrowDown' };
   controls.listenToKeyEvents(canvas); // arrow keys pan when the canvas has focus
   let dirty = true;
+  /** Whether anything was drawn yet (an avatar, or the empty stage after one). */
+  let painted = false;
   controls.addEventListener('change', () => (dirty = true));
   let avatar: Avatar | null = null;
   let current: CameraPreset = 'front';
 
+  /** The CSS size the renderer was last given. */
+  const sized = { w: 0, h: 0 };
   const resize = () => {
     const w = canvas.clientWidth || canvas.width;
     const h = canvas.clientHeight || canvas.height;
-    if (w === 0 || h === 0) return;
+    // The same size again (the ResizeObserver's first call, right after this one) would reset the
+    // drawing buffer for nothing: a picture the page must composite again before the first draw.
+    if (w === 0 || h === 0 || (w === sized.w && h === sized.h)) return;
+    Object.assign(sized, { w, h });
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
@@ -189,8 +196,12 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       dirty = true;
     },
     renderIfNeeded() {
-      if (!dirty || document.hidden || contextLost) return false;
+      // Before the first avatar there is nothing to draw: the canvas stays clear over the stage's
+      // own background (app.css, the colour a draw would clear it to), and the page composites no
+      // picture of an empty stage while the avatar's programs link.
+      if (!dirty || document.hidden || contextLost || (!avatar && !painted)) return false;
       dirty = false;
+      painted = true;
       renderer.render(scene, camera);
       return true;
     },

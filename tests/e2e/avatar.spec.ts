@@ -94,3 +94,43 @@ for (const avatar of ['ada', 'ben']) {
     expect(programs).toEqual({ atFirstDraw: 2, linked: 4, drew: true, perFrame: 4 });
   });
 }
+
+// The stage before the first avatar draw (src/player/stage.ts): the page's thread and Chromium's GPU
+// process are busy making the context and linking the avatar's programs, and each picture the page
+// shows meanwhile is one more frame to composite. The empty stage is not drawn (the canvas stays
+// clear over the stage's background, the same colour), and the drawing buffer is sized once for the
+// canvas's size (the ResizeObserver's first call, with the size just set, resets it no more).
+interface StageSeen {
+  clears: number;
+  widths: number[];
+  atFirstDraw: { clears: number; widths: number[] } | null;
+}
+test("the app's stage draws nothing before the avatar and sizes the canvas's drawing buffer once", async ({ page }) => {
+  await page.addInitScript(() => {
+    const seen: StageSeen = { clears: 0, widths: [], atFirstDraw: null };
+    (window as unknown as { __stage: StageSeen }).__stage = seen;
+    const clear = WebGL2RenderingContext.prototype.clear;
+    WebGL2RenderingContext.prototype.clear = function (mask) {
+      if ((this.canvas as HTMLCanvasElement).id === 'view') seen.clears++; // one per renderer.render (three's autoClear)
+      return clear.call(this, mask);
+    };
+    const width = Object.getOwnPropertyDescriptor(HTMLCanvasElement.prototype, 'width')!;
+    Object.defineProperty(HTMLCanvasElement.prototype, 'width', {
+      ...width,
+      set(this: HTMLCanvasElement, value: number) {
+        if (this.id === 'view') seen.widths.push(value); // each set resets the drawing buffer
+        width.set!.call(this, value);
+      },
+    });
+    const mark = performance.mark.bind(performance);
+    performance.mark = (name: string, options?: PerformanceMarkOptions) => {
+      if (name === 'avatar-first-draw') seen.atFirstDraw ??= { clears: seen.clears, widths: [...seen.widths] };
+      return mark(name, options);
+    };
+  });
+  await page.goto('/');
+  await page.waitForFunction(() => document.body.dataset.avatarDrawn !== undefined, null, { timeout: 60_000 });
+  const { atFirstDraw, size } = await page.evaluate(() => ({ atFirstDraw: (window as unknown as { __stage: StageSeen }).__stage.atFirstDraw!, size: document.querySelector<HTMLCanvasElement>('#view')!.width }));
+  expect(atFirstDraw.clears, 'pictures drawn up to the first avatar draw (its own included)').toBe(1);
+  expect(atFirstDraw.widths.filter((w) => w === size), `the drawing buffer sized to ${size} px (sets: ${atFirstDraw.widths.join(', ')})`).toHaveLength(1);
+});
