@@ -23,9 +23,13 @@ export interface Player {
   showMarks(clip: FbaClip): void;
   /** Resolves once the page has rendered its next frame (what was drawn is on screen): the next
    * animation frame's callback posts a message, which runs after that frame's style, layout and
-   * paint. A hidden page renders no frame and resolves once it is shown again. */
+   * paint; or after FRAME_WAIT_MS without one (a hidden page renders none). */
   frameRendered(): Promise<void>;
 }
+
+/** ms frameRendered waits for a frame at most: a hidden page, or one the browser throttles, renders
+ * none, and what waits for it (the sign list, the status line a screen reader is told) still comes. */
+export const FRAME_WAIT_MS = 250;
 
 /** `glossOf(sign)` names the signs on the timeline; `onFrame` runs after each frame is posed. */
 export function setupPlayer(doc: Document, el: TransportElements, view: View, glossOf: (sign: number) => string, onFrame: (frame: number, sign: number, playing: boolean) => void): Player {
@@ -80,6 +84,10 @@ export function setupPlayer(doc: Document, el: TransportElements, view: View, gl
       return drawNow(view);
     },
     showMarks: (clip) => transport.renderMarks(clip),
-    frameRendered: () => new Promise((resolve) => rendered.push(resolve)),
+    frameRendered: () =>
+      new Promise((resolve) => {
+        rendered.push(resolve);
+        setTimeout(resolve, FRAME_WAIT_MS);
+      }),
   };
 }

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { stubViteClient } from './warm-up.ts';
+import { clipShown, stubViteClient } from './warm-up.ts';
 
 // Kiosk mode on a touch screen, portrait and landscape. Time is Playwright's clock: the idle timer
 // (?idle=10 s here) and playback advance only by runFor.
@@ -70,6 +70,7 @@ for (const [width, height] of [
       await suggestions.filter({ hasText: 'thank you' }).tap();
       await expect(page.locator('#words')).toHaveValue('thank you ');
       await page.clock.runFor(300);
+      await clipShown(page);
       await expect(page.locator('#signs li .gloss').first()).toHaveText('thank you', { timeout: 20_000 });
       await expect(suggestions).toHaveCount(0);
     });
@@ -88,6 +89,7 @@ for (const [width, height] of [
       await expect(page.locator('[data-camera="front"]')).toHaveAttribute('aria-pressed', 'true');
       await expect(page.locator('#words')).toHaveValue('hello');
       await page.clock.runFor(300);
+      await clipShown(page);
       await expect(page.locator('#signs li .gloss').first()).toHaveText('hello', { timeout: 20_000 });
       // The greeting is signed, then the next one comes.
       await expect.poll(async () => {

@@ -44,3 +44,11 @@ export async function warmUpApp(browser: Browser): Promise<void> {
   await page.waitForTimeout(500);
   await page.close();
 }
+
+/** On a paused clock: waits until the newest reading's clip is drawn, then runs one frame of the
+ * page's clock — what follows a clip's first frame (the sign list, the curves, the timeline's
+ * marks) waits for the page to render that frame (src/app/player.ts frameRendered). */
+export async function clipShown(page: Page): Promise<void> {
+  await page.waitForFunction(() => Number(document.body.dataset.clipDrawn ?? 0) >= Number(document.body.dataset.reading ?? 1), null, { timeout: 30_000 });
+  await page.clock.runFor(20);
+}
