@@ -122,6 +122,10 @@ function elbowFlexion(upper: Readonly<Vec3>, fore: Readonly<Vec3>, distance: num
 export function solveArm(chain: ArmChain, pose: Pose, effector: Readonly<Vec3>, target: Readonly<Vec3>, hand: Readonly<Quat>, previousSwivel?: number): ArmSolution {
   const parent = pose.rotation[chain.parent]!;
   const shoulderAt = pose.position[chain.shoulder]!;
+  // A whole-range solve asked again with the same goal (a touching part's choice solves the pose its
+  // first frame, its retry and its slide ask for) is given back: the same inputs, the same answer.
+  const kept = previousSwivel === undefined ? keptSolve(chain, parent, shoulderAt, effector, target, hand) : undefined;
+  if (kept) return kept;
   const M = MISS;
   let handNow = copyInto(M.asked, hand);
   let best: ArmSolution | undefined;
@@ -164,7 +168,47 @@ export function solveArm(chain: ArmChain, pose: Pose, effector: Readonly<Vec3>, 
     if (!best || solution.miss < best.miss) best = solution;
     if (solution.miss < 1e-4) break;
   }
+  if (previousSwivel === undefined) keepSolve(chain, parent, shoulderAt, effector, target, hand, best!);
   return best!;
+}
+
+/** The last whole-range solves, their inputs (shoulder parent's rotation, shoulder, effector,
+ * target, hand: 17 numbers) and answers, in a ring: a sign's hand asks for the same solve within
+ * a few dozen others. */
+const KEPT = 64;
+const KEY_LENGTH = 17;
+const keptKeys = new Float64Array(KEPT * KEY_LENGTH);
+const keptSolutions: { chain: ArmChain; solution: ArmSolution }[] = [];
+let keptNext = 0;
+const solveKey = new Float64Array(KEY_LENGTH);
+
+function writeKey(parent: Readonly<Quat>, shoulderAt: Readonly<Vec3>, effector: Readonly<Vec3>, target: Readonly<Vec3>, hand: Readonly<Quat>): Float64Array {
+  const k = solveKey;
+  for (let i = 0; i < 4; i++) k[i] = parent[i]!;
+  for (let i = 0; i < 3; i++) k[4 + i] = shoulderAt[i]!;
+  for (let i = 0; i < 3; i++) k[7 + i] = effector[i]!;
+  for (let i = 0; i < 3; i++) k[10 + i] = target[i]!;
+  for (let i = 0; i < 4; i++) k[13 + i] = hand[i]!;
+  return k;
+}
+
+function keptSolve(chain: ArmChain, parent: Readonly<Quat>, shoulderAt: Readonly<Vec3>, effector: Readonly<Vec3>, target: Readonly<Vec3>, hand: Readonly<Quat>): ArmSolution | undefined {
+  const k = writeKey(parent, shoulderAt, effector, target, hand);
+  for (let e = 0; e < keptSolutions.length; e++) {
+    if (keptSolutions[e]!.chain !== chain) continue;
+    const at = e * KEY_LENGTH;
+    let i = 0;
+    // Equal values, and zeros of the same sign (an atan2 of −0 is not that of 0).
+    while (i < KEY_LENGTH && Object.is(keptKeys[at + i], k[i])) i++;
+    if (i === KEY_LENGTH) return keptSolutions[e]!.solution;
+  }
+  return undefined;
+}
+
+function keepSolve(chain: ArmChain, parent: Readonly<Quat>, shoulderAt: Readonly<Vec3>, effector: Readonly<Vec3>, target: Readonly<Vec3>, hand: Readonly<Quat>, solution: ArmSolution): void {
+  keptKeys.set(writeKey(parent, shoulderAt, effector, target, hand), keptNext * KEY_LENGTH);
+  keptSolutions[keptNext] = { chain, solution };
+  keptNext = (keptNext + 1) % KEPT;
 }
 
 /** What the trial poses of one pass of solveArm share: the wrist's distance and direction from the
