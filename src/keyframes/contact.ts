@@ -67,7 +67,8 @@ export function contactAim(frame: HandFrame, contact: ContactPlan, hands: Partia
       if (best && best.cost < MISS_ALLOWED / 2) return;
       // A part's cost is at least its rank's (its miss is ≥ 0): one that cannot beat the best is not solved.
       if (best && rank * PART_RANK_COST >= best.cost) return;
-      const r = reachTurn(chain, pose, part.offset, centre, hand);
+      // Only a cost under the best less this part's rank can win: turns that cost that alone are not tried.
+      const r = reachTurn(chain, pose, part.offset, centre, hand, best ? best.cost - rank * PART_RANK_COST : Infinity);
       const cost = r.cost + rank * PART_RANK_COST;
       if (!best || cost < best.cost) best = { cost, part, turn: r.turn };
     });
@@ -195,8 +196,10 @@ export function slideWithin(extent: number, goal: Surface, miss: (p: Vec3) => nu
 }
 
 /** The least turn of the hand (world, pre-multiplied) with which the arm reaches `target`; identity
- * when the hand as written reaches it. The place matters more than the exact turn of the hand. */
-export function reachTurn(chain: ArmChain, pose: Pose, effector: Vec3, target: Vec3, hand: Quat): { turn: Quat; cost: number } {
+ * when the hand as written reaches it. The place matters more than the exact turn of the hand.
+ * `wanted`: the caller can use only a cost below it, so turns whose size alone costs that are not
+ * tried (the answer is then the least cost below it, or one not below it). */
+export function reachTurn(chain: ArmChain, pose: Pose, effector: Vec3, target: Vec3, hand: Quat, wanted = Infinity): { turn: Quat; cost: number } {
   const miss = (q: Quat) => solveArm(chain, pose, effector, target, mul(q, hand)).miss;
   let best: Quat = [...IDENTITY];
   let bestCost = miss([...IDENTITY]);
@@ -204,7 +207,8 @@ export function reachTurn(chain: ArmChain, pose: Pose, effector: Vec3, target: V
   for (const angle of REACH_TURNS) {
     // A turn costs at least its own weight (a miss is ≥ 0) and REACH_TURNS grow: once that weight
     // is no less than the best cost, no turn left can win, and none is solved (full arm searches).
-    if (Math.abs(angle) * TURN_COST >= bestCost) break;
+    // (A nanometre over `wanted`: the caller's sum with its rank cost must not round under its best.)
+    if (Math.abs(angle) * TURN_COST >= Math.min(bestCost, wanted + 1e-9)) break;
     for (const axis of [[1, 0, 0], [0, 1, 0], [0, 0, 1]] as Vec3[]) {
       const q = axisAngle(axis, angle);
       const cost = miss(q) + Math.abs(angle) * TURN_COST;

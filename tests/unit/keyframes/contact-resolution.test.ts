@@ -75,6 +75,16 @@ describe('reachTurn', () => {
     expect(r.cost).toBeCloseTo(solveArm(chain, pose, rig.palms.r.offset, far, mul(r.turn, q)).miss + angle * 0.033, 9);
     expect(r.cost).toBeLessThan(asWritten);
   });
+  it('told the cost its caller can use, gives the same answer when that answer is below it (turns past it untried)', () => {
+    // 10 cm left of and 20 up, 15 forward of the hand as written: reached (0.6 mm) turned 0.9 rad.
+    const turned: Vec3 = add(hand.at, [-0.1, 0.2, 0.15]);
+    const r = reachTurn(chain, pose, rig.palms.r.offset, turned, q);
+    expect(2 * Math.acos(Math.abs(r.turn[3]))).toBeCloseTo(0.9, 6);
+    expect(reachTurn(chain, pose, rig.palms.r.offset, turned, q, r.cost + 1e-6)).toEqual(r);
+    // Wanting less than the best there is: whatever it answers is no use to the caller (not below).
+    const tight = r.cost / 2;
+    expect(reachTurn(chain, pose, rig.palms.r.offset, turned, q, tight).cost).toBeGreaterThanOrEqual(tight);
+  });
 });
 
 describe('contactAim', () => {
