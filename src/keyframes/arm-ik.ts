@@ -14,6 +14,9 @@ const WRIST_RANGE = { flexion: [-1.2, 1.35], pivot: [-0.45, 0.35], twist: [-1.4,
 const ELBOW_MAX = 2.5; // rad, full flexion
 // Elbow swivel candidates about the shoulder–wrist line, from the natural elbow-down-and-out pole.
 const SWIVELS = [-140, -105, -70, -45, -25, -10, 0, 10, 25, 45, 65, 100, 135].map((d) => (d * Math.PI) / 180);
+/** Their half-angle sines and cosines (axisAngle's), worked out once: every whole-range pass tries them. */
+const SWIVEL_SIN = SWIVELS.map((a) => Math.sin(a / 2));
+const SWIVEL_COS = SWIVELS.map((a) => Math.cos(a / 2));
 /** Swivel step between frames, radians. */
 const STEP = (4 * Math.PI) / 180;
 /** Finer steps tried around the best candidate on a sign's first frame, radians. */
@@ -30,7 +33,8 @@ const vec = (): Vec3 => [0, 0, 0];
 const X_AXIS: Vec3 = [1, 0, 0];
 const Y_AXIS: Vec3 = [0, 1, 0];
 const Z_AXIS: Vec3 = [0, 0, 1];
-const clamp = (v: number, [min, max]: readonly [number, number]) => Math.min(max, Math.max(min, v));
+// Indexed reads, not a destructured pair: V8 runs the array iterator for that, three times a trial pose.
+const clamp = (v: number, range: readonly [number, number]) => Math.min(range[1], Math.max(range[0], v));
 
 export interface ArmChain {
   side: HandSide;
@@ -310,9 +314,11 @@ function copySolution(out: ArmSolution, from: Readonly<ArmSolution>): void {
 /** The most relaxed pose among the elbow swivels given that turns the hand as asked, into `best`. */
 function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: number | undefined, best: ArmSolution): ArmSolution {
   const { chain, v1, pole, unrolled, hand, asked } = goal;
+  const coarse = swivels === SWIVELS;
   for (let k = 0; k < swivels.length; k++) {
     const swivel = swivels[k]!;
-    const v2 = rotateInto(T.v2, axisAngleInto(T.swivel, v1, swivel), pole);
+    const turn = coarse ? swivelTurn(T.swivel, v1, k) : axisAngleInto(T.swivel, v1, swivel);
+    const v2 = rotateInto(T.v2, turn, pole);
     const frame = fromBasisInto(T.frame, v1, v2, crossInto(T.v3, v1, v2));
     const unrolledTurn = conjugateMulInto(T.turn, mulInto(T.turn, mulInto(T.turn, frame, unrolled.fromRest), unrolled.bend), hand);
     const rolled = rolledArm(chain, forearmTwist(chain, unrolledTurn), goal.distance);
@@ -344,18 +350,30 @@ function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: nu
   return best;
 }
 
+/** axisAngle(v1, SWIVELS[k]) from the sines and cosines worked out once, into `out`. */
+function swivelTurn(out: Quat, v1: Readonly<Vec3>, k: number): Quat {
+  const s = SWIVEL_SIN[k]!;
+  out[0] = v1[0] * s;
+  out[1] = v1[1] * s;
+  out[2] = v1[2] * s;
+  out[3] = SWIVEL_COS[k]!;
+  return out;
+}
+
 /** The last rolled upper arm solved (into ROLLED): the forearm's twist is often at a limit for many
  * swivels in a row (clamped to the same value), and the bend then is the same. */
-let lastRolled: { chain: ArmChain; twist: number; distance: number } | undefined;
+const lastRolled: { chain: ArmChain | undefined; twist: number; distance: number } = { chain: undefined, twist: Number.NaN, distance: Number.NaN };
 const ROLLED: UpperArm = { bend: quat(), fromRest: quat() };
 
 /** upperArm with the forearm rolled by `twist` (forearmTwist's BAP-signed pronation, radians), in
  * arrays that the next call writes over. */
 function rolledArm(chain: ArmChain, twist: number, distance: number): UpperArm {
   const last = lastRolled;
-  if (last && last.chain === chain && Object.is(last.twist, twist) && Object.is(last.distance, distance)) return ROLLED;
+  if (last.chain === chain && Object.is(last.twist, twist) && Object.is(last.distance, distance)) return ROLLED;
   upperArm(ROLLED, chain, axisAngleInto(U.roll, Y_AXIS, twist * FOREARM_BAPS[chain.side].elbow.sign.y), distance);
-  lastRolled = { chain, twist, distance };
+  last.chain = chain;
+  last.twist = twist;
+  last.distance = distance;
   return ROLLED;
 }
 
