@@ -138,6 +138,12 @@ export function solveArm(chain: ArmChain, pose: Pose, effector: Readonly<Vec3>, 
     wristTarget[0] = target[0] - wristTarget[0];
     wristTarget[1] = target[1] - wristTarget[1];
     wristTarget[2] = target[2] - wristTarget[2];
+    // The hand reached turns as asked (the miss is the arm's reach, not the wrist's range): the
+    // second pass would aim the wrist where the first did (within a nanometre) and find its answer.
+    if (pass === 1 && Math.hypot(wristTarget[0] - M.firstWrist[0], wristTarget[1] - M.firstWrist[1], wristTarget[2] - M.firstWrist[2]) < 1e-9) break;
+    M.firstWrist[0] = wristTarget[0];
+    M.firstWrist[1] = wristTarget[1];
+    M.firstWrist[2] = wristTarget[2];
     const goal = wristGoal(chain, parent, shoulderAt, wristTarget, handNow, hand);
     // From one frame to the next the elbow moves on from where it was: search near the last swivel
     // (smooth, and three times cheaper); the first frame of a sign searches the whole natural range.
@@ -288,6 +294,7 @@ const MISS = {
   shoulderWorld: quat(),
   armWorld: quat(),
   wristTarget: vec(),
+  firstWrist: vec(),
   wristAt: vec(),
   at: vec(),
   steps: [0, 0, 0],
