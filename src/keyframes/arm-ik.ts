@@ -233,6 +233,13 @@ interface WristGoal {
   pole: Vec3;
   inverseParent: Quat;
   unrolled: UpperArm;
+  /** The frame of swivel 0: (v1, pole, v1 × pole); a swivel's frame is it turned about v1. */
+  frame: Quat;
+  /** frame · the unrolled upper arm from rest · its bend: the unrolled forearm's world turn at swivel 0. */
+  unrolledArm: Quat;
+  /** conj(hand)·asked: the turn from the one aimed at to the one written. */
+  toAsked: Quat;
+  upperLength: number;
   hand: Readonly<Quat>;
   asked: Readonly<Quat>;
 }
@@ -280,14 +287,19 @@ function wristGoal(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget:
   // solve the bend with no roll, find the roll, and solve the bend again with it. The unrolled
   // bend is the same for every swivel.
   upperArm(goal.unrolled, chain, IDENTITY, distance);
+  fromBasisInto(goal.frame, v1, pole, crossInto(G.v3, v1, pole));
+  mulInto(goal.unrolledArm, mulInto(goal.unrolledArm, goal.frame, goal.unrolled.fromRest), goal.unrolled.bend);
+  conjugateMulInto(goal.toAsked, hand, asked);
+  goal.upperLength = length(chain.upper) || 1;
   return goal;
 }
 
 /** Scratch rotations and vectors of searchSwivels' trial poses, written over for each: a sign tries
  * ~1,000 of them, and fresh arrays for every intermediate kept the garbage collector busy. */
-const T = { swivel: quat(), frame: quat(), turn: quat(), arm: quat(), shoulder: quat(), roll: quat(), wrist: quat(), elbow: quat(), hand: quat(), pivot: quat(), flex: quat(), v2: vec(), v3: vec(), up: vec() };
+const T = { swivel: quat(), frame: quat(), turn: quat(), arm: quat(), shoulder: quat(), roll: quat(), wrist: quat(), elbow: quat(), hand: quat(), pivot: quat(), flex: quat() };
 /** solveArm's scratch: the goal of a pass, the swivels tried, the refined candidate, the miss. */
-const GOAL: WristGoal = { chain: undefined as unknown as ArmChain, distance: 0, v1: vec(), pole: vec(), inverseParent: quat(), unrolled: { bend: quat(), fromRest: quat() }, hand: IDENTITY, asked: IDENTITY };
+const GOAL: WristGoal = { chain: undefined as unknown as ArmChain, distance: 0, v1: vec(), pole: vec(), inverseParent: quat(), unrolled: { bend: quat(), fromRest: quat() }, frame: quat(), unrolledArm: quat(), toAsked: quat(), upperLength: 1, hand: IDENTITY, asked: IDENTITY };
+const G = { v3: vec() };
 const MISS = {
   asked: quat(),
   handNow: quat(),
@@ -320,14 +332,14 @@ function copySolution(out: ArmSolution, from: Readonly<ArmSolution>): void {
 
 /** The most relaxed pose among the elbow swivels given that turns the hand as asked, into `best`. */
 function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: number | undefined, best: ArmSolution): ArmSolution {
-  const { chain, v1, pole, unrolled, hand, asked } = goal;
+  const { chain, v1, hand } = goal;
   const coarse = swivels === SWIVELS;
   for (let k = 0; k < swivels.length; k++) {
     const swivel = swivels[k]!;
     const turn = coarse ? swivelTurn(T.swivel, v1, k) : axisAngleInto(T.swivel, v1, swivel);
-    const v2 = rotateInto(T.v2, turn, pole);
-    const frame = fromBasisInto(T.frame, v1, v2, crossInto(T.v3, v1, v2));
-    const unrolledTurn = conjugateMulInto(T.turn, mulInto(T.turn, mulInto(T.turn, frame, unrolled.fromRest), unrolled.bend), hand);
+    // The swivel frame is the pass's unswivelled one turned about v1: (v1, turn·pole, v1 × turn·pole).
+    const frame = mulInto(T.frame, turn, goal.frame);
+    const unrolledTurn = conjugateMulInto(T.turn, mulInto(T.turn, turn, goal.unrolledArm), hand);
     const rolled = rolledArm(chain, forearmTwist(chain, unrolledTurn), goal.distance);
     const bend = rolled.bend;
     const armWorld = mulInto(T.arm, frame, rolled.fromRest);
@@ -337,16 +349,17 @@ function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: nu
     // Humeral rotation past about 70° either way is a strain too.
     const humeral = decomposeY(shoulder);
     const jump = previous === undefined ? 0 : 2 * (swivel - previous) ** 2;
-    const elbow = mulInto(T.elbow, bend, T.roll);
-    // The turn the limits leave undone, measured on the whole hand (radians).
-    const turnMiss = angleBetween(mulInto(T.hand, mulInto(T.hand, armWorld, elbow), T.wrist), asked);
-    // The upper arm's rise: the up part of its unit direction.
-    const up = rotateInto(T.up, armWorld, chain.upper);
-    const rise = Math.max(0, up[1] / (length(up) || 1));
+    // The turn the limits leave undone, measured on the whole hand (radians): the hand reached is
+    // armWorld·bend·roll·wrist = hand·conj(wanted)·roll·wrist, its angle from the turn asked that of
+    // conj(wanted)·roll·wrist from conj(hand)·asked.
+    const undone = conjugateMulInto(T.hand, wanted, mulInto(T.hand, T.roll, T.wrist));
+    const turnMiss = angleBetween(undone, goal.toAsked);
+    // The upper arm's rise: the up part of its unit direction (armWorld·upper over its length).
+    const rise = Math.max(0, rotatedY(armWorld, chain.upper) / goal.upperLength);
     const strain = OUTSIDE_WEIGHT * turnMiss ** 2 + ELBOW_RISE_WEIGHT * rise ** 2 + cost + 0.15 * (swivel / 1.2) ** 2 + (humeral / 1.3) ** 4 + jump;
     if (k === 0 || strain < best.strain) {
       copyInto(best.shoulder, shoulder);
-      copyInto(best.elbow, elbow);
+      mulInto(best.elbow, bend, T.roll);
       copyInto(best.wrist, T.wrist);
       best.miss = 0;
       best.strain = strain;
@@ -355,6 +368,16 @@ function searchSwivels(goal: WristGoal, swivels: readonly number[], previous: nu
     }
   }
   return best;
+}
+
+/** The Y component of q rotating v (rotateInto's, alone). */
+function rotatedY(q: Readonly<Quat>, v: Readonly<Vec3>): number {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const vx = v[0], vy = v[1], vz = v[2];
+  const tx = 2 * (y * vz - z * vy);
+  const ty = 2 * (z * vx - x * vz);
+  const tz = 2 * (x * vy - y * vx);
+  return vy + w * ty + (z * tx - x * tz);
 }
 
 /** axisAngle(v1, SWIVELS[k]) from the sines and cosines worked out once, into `out`. */
