@@ -223,7 +223,7 @@ function keepSolve(chain: ArmChain, parent: Readonly<Quat>, shoulderAt: Readonly
 
 /** What the trial poses of one pass of solveArm share: the wrist's distance and direction from the
  * shoulder, the natural elbow pole, the unrolled bend; `hand` is the turn aimed at (on a second pass,
- * the reachable one), `asked` the turn written. */
+ * the reachable one), `toAsked` the turn from it to the one written. */
 interface WristGoal {
   chain: ArmChain;
   distance: number;
@@ -241,7 +241,6 @@ interface WristGoal {
   toAsked: Quat;
   upperLength: number;
   hand: Readonly<Quat>;
-  asked: Readonly<Quat>;
 }
 
 /** The natural elbow direction of each side, before it is made perpendicular to shoulder → wrist. */
@@ -282,7 +281,6 @@ function wristGoal(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget:
   goal.inverseParent[2] = -parent[2];
   goal.inverseParent[3] = parent[3];
   goal.hand = hand;
-  goal.asked = asked;
   // The forearm's roll moves the wrist a little (the forearm is not exactly on its twist axis):
   // solve the bend with no roll, find the roll, and solve the bend again with it. The unrolled
   // bend is the same for every swivel.
@@ -296,9 +294,9 @@ function wristGoal(chain: ArmChain, parent: Quat, shoulderAt: Vec3, wristTarget:
 
 /** Scratch rotations and vectors of searchSwivels' trial poses, written over for each: a sign tries
  * ~1,000 of them, and fresh arrays for every intermediate kept the garbage collector busy. */
-const T = { swivel: quat(), frame: quat(), turn: quat(), arm: quat(), shoulder: quat(), roll: quat(), wrist: quat(), elbow: quat(), hand: quat(), pivot: quat(), flex: quat() };
+const T = { swivel: quat(), frame: quat(), turn: quat(), arm: quat(), shoulder: quat(), roll: quat(), wrist: quat(), hand: quat(), pivot: quat(), flex: quat() };
 /** solveArm's scratch: the goal of a pass, the swivels tried, the refined candidate, the miss. */
-const GOAL: WristGoal = { chain: undefined as unknown as ArmChain, distance: 0, v1: vec(), pole: vec(), inverseParent: quat(), unrolled: { bend: quat(), fromRest: quat() }, frame: quat(), unrolledArm: quat(), toAsked: quat(), upperLength: 1, hand: IDENTITY, asked: IDENTITY };
+const GOAL: WristGoal = { chain: undefined as unknown as ArmChain, distance: 0, v1: vec(), pole: vec(), inverseParent: quat(), unrolled: { bend: quat(), fromRest: quat() }, frame: quat(), unrolledArm: quat(), toAsked: quat(), upperLength: 1, hand: IDENTITY };
 const G = { v3: vec() };
 const MISS = {
   asked: quat(),
