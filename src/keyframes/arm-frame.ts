@@ -1,8 +1,8 @@
 // One hand's arm on one frame: the hand turned as written (and rolled by its movements), aimed at
 // its written place drawn back to a relaxed depth or at its contact, solved by arm IK with the elbow
 // swivel carried on from the frame before; a goal that has not changed keeps its answer exactly.
-import { axisAngle, mul } from '../kinematics/quat.ts';
-import { add } from '../kinematics/vec.ts';
+import { axisAngle, mul, type Quat } from '../kinematics/quat.ts';
+import { add, type Vec3 } from '../kinematics/vec.ts';
 import type { Pose } from '../kinematics/skeleton.ts';
 import type { HandSide } from '../interpret/plan.ts';
 import { handRotation, solveArm, type ArmSolution } from './arm-ik.ts';
@@ -11,6 +11,32 @@ import type { HandFrame } from './hand-track.ts';
 
 /** Depths tried for a hand that touches nothing, nearest the notation's place first (metres). */
 const DEPTHS = [0, -0.04, -0.08, -0.12];
+
+/** A frame's goal in numbers: target, hand turn, effector, the shoulder parent's rotation. */
+const GOAL_KEY = 14;
+
+/** Writes this frame's goal over the last one's in `key` (in place: no arrays per frame); whether
+ * every number was within 1e-9 of the last. */
+function rewriteGoal(key: Float64Array, target: Readonly<Vec3>, hand: Readonly<Quat>, effector: Readonly<Vec3>, parent: Readonly<Quat>): boolean {
+  let same = true;
+  for (let i = 0; i < 3; i++) {
+    if (!(Math.abs(target[i]! - key[i]!) < 1e-9)) same = false;
+    key[i] = target[i]!;
+  }
+  for (let i = 0; i < 4; i++) {
+    if (!(Math.abs(hand[i]! - key[3 + i]!) < 1e-9)) same = false;
+    key[3 + i] = hand[i]!;
+  }
+  for (let i = 0; i < 3; i++) {
+    if (!(Math.abs(effector[i]! - key[7 + i]!) < 1e-9)) same = false;
+    key[7 + i] = effector[i]!;
+  }
+  for (let i = 0; i < 4; i++) {
+    if (!(Math.abs(parent[i]! - key[10 + i]!) < 1e-9)) same = false;
+    key[10 + i] = parent[i]!;
+  }
+  return same;
+}
 
 /** The arm's answer for this frame; `touchMiss`: on a frame the hand touches, how far it misses
  * (metres). `hands`: the hands posed so far this frame, for a contact on the other hand. */
@@ -39,8 +65,8 @@ export function armFrame(frame: HandFrame, hands: Partial<Record<HandSide, Pose>
     }
   }
   if (!contact) target = add(target, [0, 0, track.depth ?? 0]);
-  const key = [...target, ...hand, ...effector, ...pose.rotation[chain.parent]!];
-  const same = track.last && track.last.key.every((v, i) => Math.abs(v - key[i]!) < 1e-9);
+  const key = track.last?.key ?? new Float64Array(GOAL_KEY).fill(Number.NaN);
+  const same = rewriteGoal(key, target, hand, effector, pose.rotation[chain.parent]!);
   let solution = same ? track.last!.solution : ((track.swivel === undefined ? atDepth : undefined) ?? solveArm(chain, pose, effector, target, hand, track.swivel));
   const touching = aim !== undefined && progress.contact === 0;
   if (touching && solution.miss > MISS_ALLOWED / 2 && !same) ({ solution, effector } = reachAgain(frame, contact!, aim, solution));

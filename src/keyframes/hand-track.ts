@@ -21,7 +21,7 @@ export interface HandTrack {
   /** The elbow swivel of the previous frame, so the elbow moves on smoothly. */
   swivel?: number;
   /** The previous frame's goal and answer: a hand whose goal has not changed keeps its pose exactly. */
-  last?: { key: number[]; solution: ArmSolution };
+  last?: { key: Float64Array; solution: ArmSolution };
   /** The part of the hand that touches (from the wrist, rest frame), chosen on the first frame. */
   effector?: { part: HandPart; offset: Vec3 };
   /** A turn (world, pre-multiplied) that lets the hand reach its contact where the hand as written
