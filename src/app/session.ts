@@ -94,8 +94,10 @@ export function clipStatus(signCount: number, clip: Pick<FbaClip, 'frameCount' |
 export function createSession(page: SessionPage, startEngine: (onRestart: (message: string) => void) => Engine, source: Source): Session {
   /** The newest request's number. */
   let request = 0;
-  /** The newest request that reads the text, and the request whose clip is shown. */
+  /** The newest request that reads the text, the one whose reading gave `signs`, and the request
+   * whose clip is shown. */
   let reading = 0;
+  let signsRead = 0;
   let shown = 0;
   let signs: Sign[] = [];
   let written = NOTHING_WRITTEN;
@@ -142,6 +144,7 @@ export function createSession(page: SessionPage, startEngine: (onRestart: (messa
     }
     if (!current()) return; // a newer edit has been read already
     signs = answer.signs;
+    signsRead = mine;
     await show(answer.clip, performance.now() - from, mine);
     // The reading is this text's until another text is read (a resynthesis keeps the signs).
     const newestReading = () => mine === reading;
@@ -218,6 +221,8 @@ export function createSession(page: SessionPage, startEngine: (onRestart: (messa
       void read();
     },
     read,
-    resynthesize: () => synthesize(++request),
+    // While a text is still being read (or its reading failed), `signs` are an older text's: the
+    // text is read again for the new avatar or mouthing instead of those signs resynthesized.
+    resynthesize: () => (signsRead === reading ? synthesize(++request) : read()),
   };
 }

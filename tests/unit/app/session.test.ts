@@ -220,6 +220,29 @@ describe('stale results are dropped', () => {
     expect(log.filter((l) => l.startsWith('clip'))).toEqual(['clip 1: 10 frames, 1 signs', 'clip 3: 30 frames, 1 signs']);
   });
 
+  it('the avatar changed while a text is read: that text is read again, not the older signs resynthesized', async () => {
+    const session = createSession(page, engine.start, 'notation');
+    page.notation.value = 'A';
+    void session.read();
+    await settle();
+    engine.of('animate')[0]!.answer(animated('A', 10));
+    await settle();
+    page.notation.value = 'B C';
+    void session.read();
+    await settle();
+    void session.resynthesize(); // the avatar changed before B C's answer came
+    await settle();
+    expect(engine.calls.map((c) => [c.op, c.input.text])).toEqual([['animate', 'A'], ['animate', 'B C'], ['animate', 'B C']]);
+    engine.of('animate')[1]!.answer(animated('B C', 99)); // for the avatar before: dropped
+    engine.of('animate')[2]!.answer(animated('B C', 40));
+    await settle();
+    expect(log.filter((l) => l.startsWith('clip'))).toEqual(['clip 1: 10 frames, 1 signs', 'clip 3: 40 frames, 2 signs']);
+    expect(session.signs).toHaveLength(2);
+    void session.resynthesize(); // once read, a change of avatar resynthesizes the signs read
+    await settle();
+    expect(engine.of('synthesize').map((c) => c.input.signs.length)).toEqual([2]);
+  });
+
   it('a failed reading is said, unless a newer one started or the Worker restarted', async () => {
     const session = createSession(page, engine.start, 'notation');
     void session.read();
