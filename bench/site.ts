@@ -34,9 +34,10 @@
 //   UI: the notation box's input event (the app debounces typing); URL: location.hash = #fsw=…;
 //   element: setAttribute('fsw', …) (its fsw property sets the same attribute). Beside it, for URL
 //   and element edits, "on screen": to the end of the next frame the page renders after that draw
-//   (a message posted from the next animation frame callback runs after that frame's style, layout
-//   and paint, which the canvas's new picture is committed with) — work the page does after the
-//   draw call but before that frame (its DOM changes laid out) delays it there, not in the first.
+//   (a message posted from that frame's first animation frame callback, ahead of the page's own,
+//   runs first after the frame's style, layout and paint, which the canvas's new picture is
+//   committed with) — work the page does after the draw call but before that frame (its DOM changes
+//   laid out) delays it there, not in the first; work the page posts for after that frame does not.
 // - JS per rendered frame: each requestAnimationFrame callback that drew, timed around the callback
 //   (so it includes the WebGL calls' JS, not the GPU's work, which runs in Chromium's GPU process);
 //   when the app records its own split (window.__app.stats.frames) the share outside renderer.render
@@ -217,22 +218,33 @@ function probes() {
               drawn = performance.now();
               both();
             }, 0);
-            window.requestAnimationFrame(() => {
-              const channel = new MessageChannel();
-              channel.port1.onmessage = () => {
-                shown = performance.now();
-                both();
-              };
-              channel.port2.postMessage(0);
+            nextFrame.push((t) => {
+              shown = t;
+              both();
             });
+            window.requestAnimationFrame(() => undefined); // a frame comes even if the page asks none
           }
         }
         return original.apply(this, a);
       };
     }
+  // Waiting for the end of the next frame rendered (its style, layout and paint): a message posted
+  // from that frame's first animation-frame callback, before the page's own callback runs, so it is
+  // the first task after the frame — not behind what the page itself posts for after the frame.
+  let nextFrame: ((t: number) => void)[] = [];
   const raf = window.requestAnimationFrame.bind(window);
   window.requestAnimationFrame = (callback) =>
     raf((time) => {
+      if (nextFrame.length > 0) {
+        const waiting = nextFrame;
+        nextFrame = [];
+        const channel = new MessageChannel();
+        channel.port1.onmessage = () => {
+          const t = performance.now();
+          for (const w of waiting) w(t);
+        };
+        channel.port2.postMessage(0);
+      }
       drew = false;
       const start = performance.now();
       callback(time);
