@@ -7,9 +7,7 @@
  *
  *   npx tsx scripts/arm-deviation.ts /path/to/baseline-checkout [sign limit]
  */
-import { existsSync, readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
-import { parseSpml } from '../src/notation/index.ts';
+import { baselineAndDictionary } from './baseline-checkout.ts';
 import { synthesize } from '../src/keyframes/synthesize.ts';
 import { makeRig } from '../src/keyframes/rig.ts';
 import { landmarks } from '../src/interpret/space.ts';
@@ -19,18 +17,7 @@ import { jointRotation } from '../src/kinematics/bap-rotation.ts';
 import { IDENTITY, angleBetween, type Quat } from '../src/kinematics/quat.ts';
 import { BAP_COUNT, type FbaClip } from '../src/mpeg4/clip.ts';
 
-const [baseRoot, limitArg] = process.argv.slice(2);
-const data = resolve(import.meta.dirname, '../../shared/data/sgn4.spml');
-if (!baseRoot || !existsSync(resolve(baseRoot, 'src/keyframes/synthesize.ts'))) {
-  console.log('usage: arm-deviation.ts <baseline checkout> [sign limit]');
-  process.exit(2);
-}
-if (!existsSync(data)) {
-  console.log(`no ${data}: nothing to check`);
-  process.exit(0);
-}
-const base = (await import(resolve(baseRoot, 'src/keyframes/synthesize.ts'))) as { synthesize: typeof synthesize };
-const entries = parseSpml(readFileSync(data, 'utf8')).entries.flatMap((e) => (e.sign ? [{ id: e.id, sign: e.sign }] : [])).slice(0, Number(limitArg ?? Infinity));
+const { base, baseRoot, entries } = await baselineAndDictionary('arm-deviation.ts');
 const skeleton = DEFAULT_SKELETON;
 const rig = makeRig(skeleton, landmarks(skeleton));
 

@@ -8,25 +8,12 @@
  *
  *   npx tsx scripts/synthesis-exact.ts /path/to/baseline-checkout [sign limit]
  */
-import { existsSync, readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
-import { parseSpml } from '../src/notation/index.ts';
+import { baselineAndDictionary } from './baseline-checkout.ts';
 import { synthesize, type SynthesisOptions } from '../src/keyframes/synthesize.ts';
 import type { FbaClip } from '../src/mpeg4/clip.ts';
 import type { Sign } from '../src/notation/types.ts';
 
-const [baseRoot, limitArg] = process.argv.slice(2);
-const data = resolve(import.meta.dirname, '../../shared/data/sgn4.spml');
-if (!baseRoot || !existsSync(resolve(baseRoot, 'src/keyframes/synthesize.ts'))) {
-  console.log('usage: synthesis-exact.ts <baseline checkout> [sign limit]');
-  process.exit(2);
-}
-if (!existsSync(data)) {
-  console.log(`no ${data}: nothing to check`);
-  process.exit(0);
-}
-const base = (await import(resolve(baseRoot, 'src/keyframes/synthesize.ts'))) as { synthesize: typeof synthesize };
-const entries = parseSpml(readFileSync(data, 'utf8')).entries.flatMap((e) => (e.sign ? [{ id: e.id, sign: e.sign }] : [])).slice(0, Number(limitArg ?? Infinity));
+const { base, baseRoot, entries } = await baselineAndDictionary('synthesis-exact.ts');
 const linearEvery = 5;
 const sentenceEvery = 50;
 
