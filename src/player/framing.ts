@@ -161,8 +161,3 @@ export class FollowPath {
     return (this.shots[sign] ??= shiftToHold(this.view, [...this.keep, ...signingHandPoints(this.clip, this.skeleton, span.start, span.end)]));
   }
 }
-
-/** Every frame's shift of the clip (FollowPath). */
-export function followShifts(clip: FbaClip, skeleton: Skeleton, view: PresetView, keep: readonly number[]): Float32Array {
-  return new FollowPath(clip, skeleton, view, keep).all();
-}

@@ -1,7 +1,7 @@
 // The Front camera that follows the signs (src/player/framing.ts): how far it moves to hold points,
 // and its path over a clip. Units: metres, humanoid frame (+y up, the camera looks along −z).
 import { describe, expect, it } from 'vitest';
-import { FollowPath, followShifts, shiftToHold, type PresetView } from '../../../src/player/framing.ts';
+import { FollowPath, shiftToHold, type PresetView } from '../../../src/player/framing.ts';
 import { synthesize } from '../../../src/keyframes/synthesize.ts';
 import { parseNotation } from '../../../src/notation/index.ts';
 import { DEFAULT_SKELETON } from '../../../src/kinematics/default-skeleton.ts';
@@ -30,13 +30,13 @@ describe('shiftToHold', () => {
   });
 });
 
-describe('followShifts', () => {
+describe('FollowPath', () => {
   // Two signs: a flat hand in front of the stomach, then one at the forehead (ASL "father").
   const signs = parseNotation('M560x620S2ff00482x483S15a00493x551 AS14c20S20600S30007M539x518S30007482x483S14c20516x468S20600491x471').signs;
   const clip = synthesize(signs, { skeleton: DEFAULT_SKELETON });
   // A small picture (±0.2 m about the chest), so that both signs need it to move.
   const small: PresetView = { fov: 30, position: [0, 1.3, 0.1 + 0.2 / Math.tan(Math.PI / 12)], target: [0, 1.3, 0.1] };
-  const path = followShifts(clip, DEFAULT_SKELETON, small, []);
+  const path = new FollowPath(clip, DEFAULT_SKELETON, small, []).all();
   const [low, high] = clip.spans;
 
   it('holds still over each sign, the low one lower, and rests at 0 at both ends', () => {
