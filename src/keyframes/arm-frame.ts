@@ -18,22 +18,19 @@ const GOAL_KEY = 14;
 /** Writes this frame's goal over the last one's in `key` (in place: no arrays per frame); whether
  * every number was within 1e-9 of the last. */
 function rewriteGoal(key: Float64Array, target: Readonly<Vec3>, hand: Readonly<Quat>, effector: Readonly<Vec3>, parent: Readonly<Quat>): boolean {
+  // Every part is written, whether or not an earlier one differed (each rewrite before the &&).
+  let same = rewrite(key, 0, target, 3);
+  same = rewrite(key, 3, hand, 4) && same;
+  same = rewrite(key, 7, effector, 3) && same;
+  return rewrite(key, 10, parent, 4) && same;
+}
+
+/** Writes `count` numbers of `values` over key[at…]; whether each was within 1e-9 of the one it replaces. */
+function rewrite(key: Float64Array, at: number, values: ArrayLike<number>, count: number): boolean {
   let same = true;
-  for (let i = 0; i < 3; i++) {
-    if (!(Math.abs(target[i]! - key[i]!) < 1e-9)) same = false;
-    key[i] = target[i]!;
-  }
-  for (let i = 0; i < 4; i++) {
-    if (!(Math.abs(hand[i]! - key[3 + i]!) < 1e-9)) same = false;
-    key[3 + i] = hand[i]!;
-  }
-  for (let i = 0; i < 3; i++) {
-    if (!(Math.abs(effector[i]! - key[7 + i]!) < 1e-9)) same = false;
-    key[7 + i] = effector[i]!;
-  }
-  for (let i = 0; i < 4; i++) {
-    if (!(Math.abs(parent[i]! - key[10 + i]!) < 1e-9)) same = false;
-    key[10 + i] = parent[i]!;
+  for (let i = 0; i < count; i++) {
+    if (!(Math.abs(values[i]! - key[at + i]!) < 1e-9)) same = false;
+    key[at + i] = values[i]!;
   }
   return same;
 }

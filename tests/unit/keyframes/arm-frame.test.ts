@@ -38,6 +38,22 @@ describe('a free hand', () => {
     expect(moved).not.toBe(first);
     expect(track!.last?.solution).toBe(moved);
   });
+
+  it('solves again when any part of the goal moves alone: the hand part that leads, or the shoulder parent turning', () => {
+    const [track] = handTracks(plan, rig);
+    const frame = frameOf(plan, track!, 0);
+    const first = armFrame(frame, {}).solution;
+    const side = track!.plan.side;
+    const palm = rig.palms[side];
+    const led = { ...rig, palms: { ...rig.palms, [side]: { ...palm, offset: [palm.offset[0], palm.offset[1] + 0.01, palm.offset[2]] } } };
+    const byEffector = armFrame({ ...frame, rig: led }, {}).solution;
+    expect(byEffector).not.toBe(first);
+    const chain = rig.chains[side];
+    const turned = frame.pose.rotation.map((q, j) => (j === chain.parent ? [Math.sin(0.05), 0, 0, Math.cos(0.05)] : q)) as Quat[];
+    const byParent = armFrame({ ...frame, rig: led, pose: { ...frame.pose, rotation: turned } }, {}).solution;
+    expect(byParent).not.toBe(byEffector);
+    expect(armFrame({ ...frame, rig: led, pose: { ...frame.pose, rotation: turned } }, {}).solution).toBe(byParent);
+  });
 });
 
 describe('a touching hand', () => {
