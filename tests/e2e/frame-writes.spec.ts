@@ -139,13 +139,16 @@ test('the timeline, the time label and the playhead give the exact frame when pa
   }
 });
 
+/** Waits for the playhead to stand at `frame`. Scrolled into view, it moves when the page's
+ * IntersectionObserver reports (at a rendering step: seconds late on a loaded machine, hence the
+ * long wait — no speed is asserted). */
 async function expectPlayheadAt(page: Page, frame: number, frameCount: number) {
   await expect
     .poll(async () => {
       const [canvas, head] = await Promise.all([page.locator('#plot').boundingBox(), page.locator('#plot-playhead').boundingBox()]);
       expect(head!.width).toBeCloseTo((canvas!.width * 664) / 720, 0);
       return head!.x - (canvas!.x + (canvas!.width * (48 + (664 * frame) / (frameCount - 1))) / 720); // its left edge, moved
-    })
+    }, { timeout: 30_000 })
     .toBeCloseTo(0, 0);
 }
 
