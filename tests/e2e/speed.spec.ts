@@ -191,6 +191,30 @@ test('a new clip’s first frame is drawn before its pictures, marks and curves 
   await expect(page.locator('#timeline-marks .mark')).toHaveCount(1);
 });
 
+test('a page that renders no frame (hidden, throttled) still gets the new clip’s list, marks and status 250 ms after its first frame is drawn', async ({ page }) => {
+  await stubViteClient(page);
+  await page.clock.install();
+  await page.goto(`/#fsw=${HELLO}`);
+  await page.waitForFunction(() => document.body.dataset.parsed !== undefined && document.body.dataset.parsed === document.body.dataset.clipDrawn, null, { timeout: 30_000 });
+  await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 5000);
+  // From here the page asks for animation frames in vain; the one already asked for runs now.
+  await page.evaluate(() => (window.requestAnimationFrame = () => 0));
+  await page.clock.runFor(20);
+  const marks = () => page.evaluate(() => ({ ...document.body.dataset }));
+  const before = await marks();
+  await page.evaluate((text) => (location.hash = `#fsw=${encodeURIComponent(text)}`), THREE);
+  const next = String(Number(before.reading) + 1);
+  await expect.poll(() => marks(), { timeout: 10_000 }).toMatchObject({ clip: next, clipDrawn: next });
+  await page.clock.runFor(240);
+  expect((await marks()).parsed).toBe(before.parsed);
+  await expect(page.locator('#signs li')).toHaveCount(1);
+  await page.clock.runFor(20);
+  await expect.poll(() => marks(), { timeout: 10_000 }).toMatchObject({ parsed: next });
+  await expect(page.locator('#signs li svg')).toHaveCount(3);
+  await expect(page.locator('#timeline-marks .mark')).toHaveCount(3);
+  await expect(page.locator('#status')).toHaveText('3 signs read');
+});
+
 test('<signing-avatar>: a changed fsw attribute, or the fsw property, makes the new clip in one Worker request and draws it with no timer or animation frame run', async ({ page }) => {
   await stubViteClient(page);
   // The element from its source, on a page of the dev server.
