@@ -121,6 +121,45 @@ for (const who of ['ada', 'ben'] as const) {
   });
 }
 
+test('front follows the signs until the viewer turns the camera; it then stays where they put it, and Front follows again', async ({ page }) => {
+  await open(page, FATHER);
+  const span = await page.evaluate(() => window.__app.playback.clip!.spans[0]!);
+  const mid = Math.floor((span.start + span.end) / 2);
+  /** Where the navel is drawn at rest (frame 0) and in the middle of the sign (CSS px). */
+  const navelAt = async () => {
+    const at: number[][] = [];
+    for (const frame of [0, mid]) {
+      await page.getByRole('slider', { name: 'Timeline (frame)' }).fill(String(frame));
+      await page.clock.runFor(100);
+      at.push((await projected(page, ['navel'])).at.navel!);
+    }
+    return at;
+  };
+  await show(page, 'Front', 0);
+  const following = await navelAt();
+  // A sign at the forehead: the camera rises for it (framing.ts), so the body is drawn lower.
+  expect(following[1]![1]! - following[0]![1]!).toBeGreaterThan(5);
+
+  // An orbit drag on the view (more than a click's 5 px, so no replay).
+  const box = (await page.locator('#view').boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2, { steps: 6 });
+  await page.mouse.up();
+  await page.clock.runFor(100);
+  const turned = await navelAt();
+  // The view did turn: the shoulder, off the axis it turns about, is drawn elsewhere.
+  const shoulder = (await projected(page, ['l_shoulder'])).at.l_shoulder!;
+  await show(page, 'Front', mid);
+  const shoulderFront = (await projected(page, ['l_shoulder'])).at.l_shoulder!;
+  expect(Math.abs(shoulder[0]! - shoulderFront[0]!)).toBeGreaterThan(5);
+  expect(Math.hypot(turned[1]![0]! - turned[0]![0]!, turned[1]![1]! - turned[0]![1]!)).toBeLessThan(0.5);
+
+  const again = await navelAt();
+  expect(Math.abs(again[0]![1]! - following[0]![1]!)).toBeLessThan(0.5);
+  expect(Math.abs(again[1]![1]! - following[1]![1]!)).toBeLessThan(0.5);
+});
+
 test('hands: a sign at the forehead keeps the whole face in view, the hand larger than in front', async ({ page }) => {
   await open(page, FATHER);
   const span = await page.evaluate(() => window.__app.playback.clip!.spans[0]!);
