@@ -82,6 +82,13 @@ const settle = async () => {
   for (let i = 0; i < 20; i++) await Promise.resolve();
 };
 
+/** The notation box holds `text` and the session reads it; its request is made. */
+const readText = async (session: ReturnType<typeof createSession>, text: string) => {
+  page.notation.value = text;
+  void session.read();
+  await settle();
+};
+
 let log: string[];
 let engine: ReturnType<typeof fakeEngine>;
 let page: SessionPage;
@@ -174,12 +181,8 @@ describe('typing waits for a pause; a link does not', () => {
 describe('stale results are dropped', () => {
   it('an older text that answers last shows nothing', async () => {
     const session = createSession(page, engine.start, 'notation');
-    page.notation.value = 'A';
-    void session.read();
-    await settle();
-    page.notation.value = 'B C';
-    void session.read();
-    await settle();
+    await readText(session, 'A');
+    await readText(session, 'B C');
     const [older, newer] = engine.of('animate');
     newer!.answer(animated('B C', 40));
     await settle();
@@ -195,17 +198,13 @@ describe('stale results are dropped', () => {
     const session = createSession(page, engine.start, 'notation');
     page.notation.value = 'A';
     void session.read();
-    page.notation.value = 'B C';
-    void session.read();
-    await settle();
+    await readText(session, 'B C');
     expect(engine.calls.map((c) => [c.op, c.input.text])).toEqual([['animate', 'B C']]);
   });
 
   it('a clip that answers after a newer request started is not shown', async () => {
     const session = createSession(page, engine.start, 'notation');
-    page.notation.value = 'A';
-    void session.read();
-    await settle();
+    await readText(session, 'A');
     engine.of('animate')[0]!.answer(animated('A', 10));
     await settle();
     void session.resynthesize(); // the avatar changed: a newer request
@@ -222,14 +221,10 @@ describe('stale results are dropped', () => {
 
   it('the avatar changed while a text is read: that text is read again, not the older signs resynthesized', async () => {
     const session = createSession(page, engine.start, 'notation');
-    page.notation.value = 'A';
-    void session.read();
-    await settle();
+    await readText(session, 'A');
     engine.of('animate')[0]!.answer(animated('A', 10));
     await settle();
-    page.notation.value = 'B C';
-    void session.read();
-    await settle();
+    await readText(session, 'B C');
     void session.resynthesize(); // the avatar changed before B C's answer came
     await settle();
     expect(engine.calls.map((c) => [c.op, c.input.text])).toEqual([['animate', 'A'], ['animate', 'B C'], ['animate', 'B C']]);
@@ -272,9 +267,7 @@ describe('the first frame first, then the rest', () => {
 
   it('a new clip is shown at once; its details and the reading only after the page rendered that frame', async () => {
     const session = createSession(page, engine.start, 'notation');
-    page.notation.value = 'A B';
-    void session.read();
-    await settle();
+    await readText(session, 'A B');
     engine.of('animate')[0]!.answer(animated('A B', 40));
     await settle();
     expect(shown()).toEqual(['clip 1: 40 frames, 2 signs', 'waits for the frame']);
@@ -285,12 +278,8 @@ describe('the first frame first, then the rest', () => {
 
   it('a clip replaced before its frame was rendered gets no details, the newer one gets its own; a stale reading is not shown', async () => {
     const session = createSession(page, engine.start, 'notation');
-    page.notation.value = 'A';
-    void session.read();
-    await settle();
-    page.notation.value = 'B C';
-    void session.read();
-    await settle();
+    await readText(session, 'A');
+    await readText(session, 'B C');
     const [older, newer] = engine.of('animate');
     older!.answer(animated('A', 10)); // answered first, but a newer text is being read: dropped
     await settle();
@@ -304,9 +293,7 @@ describe('the first frame first, then the rest', () => {
 
   it('a newer clip shown while the older waits for its frame: the older gets no details, each clip only its own', async () => {
     const session = createSession(page, engine.start, 'notation');
-    page.notation.value = 'A';
-    void session.read();
-    await settle();
+    await readText(session, 'A');
     engine.of('animate')[0]!.answer(animated('A', 10));
     await settle();
     void session.resynthesize(); // the avatar changed before the frame was rendered
@@ -321,14 +308,10 @@ describe('the first frame first, then the rest', () => {
 
   it('a reading replaced by a newer text while its frame renders is not shown', async () => {
     const session = createSession(page, engine.start, 'notation');
-    page.notation.value = 'A';
-    void session.read();
-    await settle();
+    await readText(session, 'A');
     engine.of('animate')[0]!.answer(animated('A', 10));
     await settle();
-    page.notation.value = 'B C';
-    void session.read();
-    await settle();
+    await readText(session, 'B C');
     frames.rendered();
     await settle();
     // The clip shown is still A's: its details follow it; A's reading is not shown, B C's will be.
@@ -380,9 +363,7 @@ describe('the engine', () => {
 
   it('after a restart reads the text again, but not a second time on the same text', async () => {
     const session = createSession(page, engine.start, 'notation');
-    page.notation.value = 'M1';
-    void session.read();
-    await settle();
+    await readText(session, 'M1');
     engine.restart('The engine stopped and was started again.');
     expect(log).toContain('status The engine stopped and was started again. Your text is kept and read again.');
     await settle();
